@@ -1,0 +1,105 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "gait/gait.h"
+#include "robots/robot_model.h"
+#include "terrain/terrain.h"
+
+namespace towr {
+
+/// Formulations (thesis ch. 5, 4, 3). Name table: FormulationNames().
+enum class Formulation { kSrbdPhase, kZmpVertex, kZmpFootholds };
+const std::vector<std::pair<Formulation, std::string>>& FormulationNames();
+std::string FormulationName(Formulation f);
+
+/// Base state. A z given as `nominal` in YAML is stored as z_nominal = true and resolved to
+/// "terrain height under the base + robot nominal standing height" by ResolveNominal().
+struct BaseState {
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();      ///< [m] world
+  bool z_nominal = true;                              ///< pos.z() is "nominal"
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();      ///< [rad] Euler ZYX (roll, pitch, yaw)
+  Eigen::Vector3d lin_vel = Eigen::Vector3d::Zero();  ///< [m/s] world
+  Eigen::Vector3d ang_vel = Eigen::Vector3d::Zero();  ///< [rad/s] world
+};
+
+struct InitialState {
+  BaseState base;
+  bool feet_nominal = true;            ///< feet below their nominal position, on the terrain
+  std::vector<Eigen::Vector3d> feet;   ///< [m] world, robot order (if !feet_nominal)
+};
+
+struct GoalState {
+  BaseState base;                  ///< pos, rpy, lin_vel, ang_vel at t = T
+  /// Goal coordinates left free: any of x, y, z, roll, pitch, yaw.
+  std::vector<std::string> free = {"z"};
+  bool IsFree(const std::string& coord) const;
+};
+
+struct GaitConfig {
+  std::string pattern = "walk";             ///< named pattern, or "explicit" if phases given
+  int steps_per_foot = 3;                   ///< [-] swings per foot for a named pattern
+  bool optimize_timing = false;             ///< phase durations become decision variables
+  Eigen::Vector2d phase_duration_bounds = Eigen::Vector2d(0.1, 2.0);  ///< [s]
+  ContactSchedule phases;                   ///< explicit schedule (pattern == "explicit")
+};
+
+struct Discretization {
+  double base_poly_duration = 0.1;   ///< [s] duration of each base Hermite polynomial
+  double dt_dynamics = 0.1;          ///< [s] dynamics constraint spacing
+  double dt_range_of_motion = 0.05;  ///< [s] range-of-motion constraint spacing
+  int polys_per_swing = 2;           ///< [-] foot motion polynomials per swing
+  int polys_per_stance_force = 3;    ///< [-] force polynomials per stance
+};
+
+struct SolverConfig {
+  int max_iter = 3000;
+  double max_cpu_time = 60.0;        ///< [s]
+  double tol = 1e-4;
+  std::string hessian = "limited-memory";  ///< limited-memory | exact
+  std::string linear_solver = "mumps";
+  int print_level = 0;
+};
+
+struct RenderConfig {
+  bool frames = true;
+  bool video = true;
+  double fps = 30;
+  int width = 960;
+  int height = 540;
+};
+
+struct OutputConfig {
+  double sample_dt = 0.01;  ///< [s] trajectory.csv sampling
+  RenderConfig render;
+};
+
+/// The fully resolved task. After LoadProblem every field holds its final value.
+struct Problem {
+  std::string name;
+  std::string source_file;             ///< path of the problem YAML (for messages, relative paths)
+  Formulation formulation = Formulation::kSrbdPhase;
+  RobotModel robot;
+  TerrainConfig terrain;
+  double duration = 2.0;               ///< [s] horizon T
+  InitialState initial;
+  GoalState goal;
+  GaitConfig gait;
+  Discretization discretization;
+  SolverConfig solver;
+  OutputConfig output;
+};
+
+/// Replaces "nominal" base z and nominal feet by numbers, using the terrain:
+/// base z = h(base xy) + robot nominal height; feet at base-frame nominal xy rotated by yaw,
+/// z = h(foot xy). Goal z likewise. Idempotent.
+void ResolveNominal(Problem& problem, const Terrain& terrain);
+
+/// The schedule to use: the explicit phases or the named pattern built for the robot.
+/// Throws InputError (key "gait") if inconsistent.
+ContactSchedule ResolveSchedule(const Problem& problem);
+
+}  // namespace towr

@@ -1,0 +1,12 @@
+# Writes a .cc file that holds every robot preset YAML as a string literal.
+set(content "// Generated from lib/robots/presets/*.yaml. Do not edit.\n#include \"robots/robot_presets.h\"\nnamespace towr {\nconst std::vector<RobotPresetText>& RobotPresetTexts() {\n  static const std::vector<RobotPresetText> kPresets = {\n")
+string(REPLACE " " ";" files "${IN}")
+list(SORT files)
+foreach(f ${files})
+  get_filename_component(name ${f} NAME_WE)
+  file(READ ${f} text)
+  set(content "${content}    {\"${name}\", R\"__yaml__(${text})__yaml__\"},\n")
+endforeach()
+set(content "${content}  };\n  return kPresets;\n}\n}  // namespace towr\n")
+file(WRITE ${OUT}.tmp "${content}")
+file(RENAME ${OUT}.tmp ${OUT})

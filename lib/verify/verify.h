@@ -1,0 +1,50 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "output/trajectory.h"
+#include "problem/problem.h"
+#include "terrain/terrain.h"
+
+namespace towr {
+
+/// Thresholds of the physical-consistency standard (issue 2).
+struct VerifyLimits {
+  double lin_residual_rms = 2.0;     ///< [m/s^2]
+  double ang_residual_rms = 3.0;     ///< [rad/s^2]
+  double force_violation_rel = 1e-3; ///< [-] of m g: pulling / friction pyramid / swing force
+  double penetration = 0.02;         ///< [m] deepest foot below terrain
+  double slip = 1e-3;                ///< [m] stance foot movement
+  double stance_height = 0.02;       ///< [m] |foot z - h| in stance
+  double goal_tolerance = 0.02;      ///< [m] base position at T vs goal (non-free coords)
+  double omega_consistency = 1e-3;   ///< [rad/s] |omega - omega(rpy, d rpy/dt)| (finite diff.)
+};
+
+/// Result of the independent check. Computed from the samples only, never from NLP code.
+struct VerifyReport {
+  int n_samples = 0;
+  double lin_residual_rms = 0, lin_residual_max = 0;   ///< [m/s^2]
+  double ang_residual_rms = 0, ang_residual_max = 0;   ///< [rad/s^2]
+  double max_penetration = 0;                          ///< [m] >= 0
+  double max_penetration_t = 0;                        ///< [s]
+  std::string max_penetration_foot;
+  double max_pulling_force = 0;            ///< [N] max(-f.n) in stance
+  double max_friction_violation = 0;       ///< [N] max(|f.t| - mu f.n) in stance
+  double max_normal_force_excess = 0;      ///< [N] f.n - max_normal_force
+  double max_swing_force = 0;              ///< [N] |f| while not in contact
+  double max_stance_slip = 0;              ///< [m] max distance from stance start position
+  double max_stance_height_error = 0;      ///< [m]
+  double max_range_of_motion_violation = 0;  ///< [m]
+  double goal_error = 0;                   ///< [m] base position at T (non-free coordinates)
+  double omega_inconsistency = 0;          ///< [rad/s]
+  double sim_pos_drift = 0;                ///< [m] open-loop RK4 simulation, end of horizon
+  double sim_rot_drift = 0;                ///< [rad]
+  bool passed = false;
+  std::vector<std::string> failures;       ///< human-readable reasons when !passed
+};
+
+/// Checks a plan against the problem's robot and terrain.
+VerifyReport Verify(const Problem& problem, const Terrain& terrain, const Trajectory& traj,
+                    const VerifyLimits& limits = {});
+
+}  // namespace towr

@@ -1,0 +1,10 @@
+# Solves one problem with the CLI, then checks the result independently with `verify`.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${CLI} solve ${PROBLEM} -o ${OUT} -q --no-render RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "solve ${PROBLEM} exited ${rc}")
+endif()
+execute_process(COMMAND ${CLI} verify ${OUT} RESULT_VARIABLE rc2)
+if(NOT rc2 EQUAL 0)
+  message(FATAL_ERROR "verify ${OUT} exited ${rc2}")
+endif()
