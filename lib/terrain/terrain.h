@@ -63,7 +63,10 @@ class Terrain {
   Eigen::Vector3d TangentX(double x, double y) const;
   /// Unit tangent t2 = n x t1 (right-handed basis t1, t2, n).
   Eigen::Vector3d TangentY(double x, double y) const;
-  /// Derivatives w.r.t. x (col 0) and y (col 1) of the three unit vectors above.
+  /// Derivative of NormalUnnormalized w.r.t. x (col 0) and y (col 1): -(H; 0) [1/m].
+  Eigen::Matrix<double, 3, 2> NormalUnnormalizedJacobian(double x, double y) const;
+  /// Derivatives w.r.t. x (col 0) and y (col 1) of the three unit vectors above [1/m].
+  /// For a unit vector v = u/|u|: dv = (I - v v^T) du / |u|; dt2 = dn x t1 + n x dt1.
   Eigen::Matrix<double, 3, 2> NormalJacobian(double x, double y) const;
   Eigen::Matrix<double, 3, 2> TangentXJacobian(double x, double y) const;
   Eigen::Matrix<double, 3, 2> TangentYJacobian(double x, double y) const;
