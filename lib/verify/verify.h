@@ -36,14 +36,21 @@ struct VerifyReport {
   double max_stance_height_error = 0;      ///< [m]
   double max_range_of_motion_violation = 0;  ///< [m]
   double goal_error = 0;                   ///< [m] base position at T (non-free coordinates)
-  double omega_inconsistency = 0;          ///< [rad/s]
+  /// [rad/s] max over samples 2..n-3 of |omega - C(rpy) D(rpy)| minus twice the estimated
+  /// truncation error of the central difference D (Richardson, D_h vs D_2h): the part of the
+  /// mismatch the sampling cannot explain. 0 for fewer than 5 samples.
+  double omega_inconsistency = 0;
   double sim_pos_drift = 0;                ///< [m] open-loop RK4 simulation, end of horizon
   double sim_rot_drift = 0;                ///< [rad]
   bool passed = false;
   std::vector<std::string> failures;       ///< human-readable reasons when !passed
 };
 
-/// Checks a plan against the problem's robot and terrain.
+/// Checks a plan against the problem's robot and terrain. Uses only the samples (at their own
+/// spacing: sample finely, e.g. 1 ms, for SPEC §10), the robot and the terrain; its math is its
+/// own (no NLP code). Range of motion and the simulation drifts are reported, not checked.
+/// problem.goal.base.pos must be resolved (z_nominal false) unless z is free.
+/// Throws std::invalid_argument if the samples' feet do not match the robot.
 VerifyReport Verify(const Problem& problem, const Terrain& terrain, const Trajectory& traj,
                     const VerifyLimits& limits = {});
 
