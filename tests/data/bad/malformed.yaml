@@ -1,0 +1,4 @@
+robot: anymal
+goal:
+  base: {pos: [1, 0, nominal}
+duration: 2

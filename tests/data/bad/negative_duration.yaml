@@ -1,0 +1,3 @@
+robot: biped
+terrain: gap
+duration: -0.1

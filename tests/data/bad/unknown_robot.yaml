@@ -1,0 +1,2 @@
+name: typo
+robot: anymall
