@@ -1,0 +1,691 @@
+#include "formulations/srbd_phase/srbd_constraints.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "math/euler_zyx.h"
+#include "splines/hermite.h"
+
+namespace towr {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+// ---------------------------------------------------------------------------------------
+class DynamicsConstraint : public ConstraintSet {
+ public:
+  DynamicsConstraint(const SrbdModel& m, std::vector<double> times)
+      : ConstraintSet("dynamics", 6 * static_cast<int>(times.size())), m_(m), times_(times) {
+    for (double t : times_) {
+      pat_lin_.push_back(m_.base_lin.PossibleNodes(t));
+      pat_ang_.push_back(m_.base_ang.PossibleNodes(t));
+      std::vector<std::vector<int>> pm, pf;
+      for (int i = 0; i < m_.num_feet(); ++i) {
+        pm.push_back(m_.motion[i].PossibleNodes(t));
+        pf.push_back(m_.force[i].PossibleNodes(t));
+      }
+      pat_motion_.push_back(pm);
+      pat_force_.push_back(pf);
+    }
+  }
+
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    lo.setZero();
+    hi.setZero();
+  }
+
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    Data d = MakeData();
+    for (size_t k = 0; k < times_.size(); ++k) {
+      Compute(x, times_[k], d, false);
+      g.segment<3>(6 * k) = d.g_lin;
+      g.segment<3>(6 * k + 3) = d.g_ang;
+    }
+  }
+
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    Data d = MakeData();
+    const int nf = m_.num_feet();
+    const double inv_m = 1.0 / m_.robot.mass;
+    for (size_t k = 0; k < times_.size(); ++k) {
+      Compute(x, times_[k], d, true);
+      for (int r = 0; r < 3; ++r) {
+        const int row = 6 * k + r;
+        const Vec3 unit = Vec3::Unit(r);
+        const Vec3 wf = -inv_m * unit;
+        m_.base_lin.EmitRow(jac, row, d.lin, pat_lin_[k], nullptr, nullptr, &unit);
+        for (int i = 0; i < nf; ++i)
+          m_.force[i].EmitRow(jac, row, d.frc[i], pat_force_[k][i], &wf, nullptr, nullptr);
+      }
+      for (int r = 0; r < 3; ++r) {
+        const int row = 6 * k + 3 + r;
+        const Vec3 w_r = d.J_r.row(r).transpose();
+        const Vec3 w_e = d.J_e.row(r).transpose();
+        const Vec3 w_de = d.J_de.row(r).transpose();
+        const Vec3 w_dde = d.J_dde.row(r).transpose();
+        m_.base_lin.EmitRow(jac, row, d.lin, pat_lin_[k], &w_r, nullptr, nullptr);
+        m_.base_ang.EmitRow(jac, row, d.ang, pat_ang_[k], &w_e, &w_de, &w_dde);
+        for (int i = 0; i < nf; ++i) {
+          const Vec3 w_p = d.J_p[i].row(r).transpose();
+          const Vec3 w_f = d.J_f[i].row(r).transpose();
+          m_.motion[i].EmitRow(jac, row, d.mot[i], pat_motion_[k][i], &w_p, nullptr, nullptr);
+          m_.force[i].EmitRow(jac, row, d.frc[i], pat_force_[k][i], &w_f, nullptr, nullptr);
+        }
+      }
+    }
+  }
+
+ private:
+  struct Data {
+    PhaseSpline::Eval lin, ang;
+    std::vector<PhaseSpline::Eval> mot, frc;
+    Vec3 g_lin, g_ang;
+    Mat3 J_r, J_e, J_de, J_dde;
+    std::vector<Mat3> J_p, J_f;
+  };
+
+  Data MakeData() const {
+    Data d;
+    d.lin = m_.base_lin.MakeEval();
+    d.ang = m_.base_ang.MakeEval();
+    for (int i = 0; i < m_.num_feet(); ++i) {
+      d.mot.push_back(m_.motion[i].MakeEval());
+      d.frc.push_back(m_.force[i].MakeEval());
+    }
+    d.J_p.resize(m_.num_feet());
+    d.J_f.resize(m_.num_feet());
+    return d;
+  }
+
+  void Compute(const Eigen::VectorXd& x, double t, Data& d, bool with_jac) const {
+    m_.base_lin.Evaluate(x, t, d.lin);
+    m_.base_ang.Evaluate(x, t, d.ang);
+    const Vec3& r = d.lin.value[0];
+    const Vec3& e = d.ang.value[0];
+    const Vec3& de = d.ang.value[1];
+    const Vec3& dde = d.ang.value[2];
+    Vec3 f_sum = Vec3::Zero(), tau = Vec3::Zero();
+    for (int i = 0; i < m_.num_feet(); ++i) {
+      m_.motion[i].Evaluate(x, t, d.mot[i]);
+      m_.force[i].Evaluate(x, t, d.frc[i]);
+      const Vec3& p = d.mot[i].value[0];
+      const Vec3& f = d.frc[i].value[0];
+      f_sum += f;
+      tau += (p - r).cross(f);
+    }
+    const double mass = m_.robot.mass;
+    d.g_lin = d.lin.value[2] + Vec3(0, 0, kGravity) - f_sum / mass;
+
+    const EulerZyx eu(e);
+    const Mat3& I_B = m_.robot.inertia_B;
+    const Mat3 I_W = eu.R * I_B * eu.R.transpose();
+    const Vec3 w = eu.Omega(de);
+    const Vec3 dw = eu.OmegaDot(de, dde);
+    const Vec3 L = I_W * w;
+    d.g_ang = I_W * dw + w.cross(L) - tau;
+    if (!with_jac) return;
+
+    d.J_r.setZero();
+    for (int i = 0; i < m_.num_feet(); ++i) {
+      const Vec3& p = d.mot[i].value[0];
+      const Vec3& f = d.frc[i].value[0];
+      d.J_r -= Skew(f);
+      d.J_p[i] = Skew(f);
+      d.J_f[i] = -Skew(p - r);
+    }
+    const Mat3 dw_de = eu.DOmegaDe(de);
+    const Mat3 ddw_de = eu.DOmegaDotDe(de, dde);
+    for (int k = 0; k < 3; ++k) {
+      const Mat3 dI = eu.dR[k] * I_B * eu.R.transpose() + eu.R * I_B * eu.dR[k].transpose();
+      const Vec3 dwk = dw_de.col(k);
+      d.J_e.col(k) = dI * dw + I_W * ddw_de.col(k) + dwk.cross(L) + w.cross(dI * w + I_W * dwk);
+    }
+    const Mat3 cross_w = Skew(w) * I_W - Skew(L);
+    d.J_de = I_W * eu.DOmegaDotDde(de) + cross_w * eu.M;
+    d.J_dde = I_W * eu.M;
+  }
+
+  const SrbdModel& m_;
+  std::vector<double> times_;
+  std::vector<std::vector<int>> pat_lin_, pat_ang_;
+  std::vector<std::vector<std::vector<int>>> pat_motion_, pat_force_;
+};
+
+// ---------------------------------------------------------------------------------------
+class BaseAccelerationContinuity : public ConstraintSet {
+ public:
+  explicit BaseAccelerationContinuity(const SrbdModel& m)
+      : ConstraintSet("base_acceleration_continuity",
+                      6 * (static_cast<int>(m.base_lin.segments().size()) - 1)),
+        m_(m) {}
+
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    lo.setZero();
+    hi.setZero();
+  }
+
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    const int n = static_cast<int>(m_.base_lin.segments().size()) - 1;
+    const PhaseSpline* sp[2] = {&m_.base_lin, &m_.base_ang};
+    for (int j = 0; j < n; ++j) {
+      double wl[4], wr[4];
+      Weights(j, wl, wr);
+      for (int b = 0; b < 2; ++b) {
+        const Vec3 a_left = wl[0] * sp[b]->NodePos(x, j) + wl[1] * sp[b]->NodeVel(x, j) +
+                            wl[2] * sp[b]->NodePos(x, j + 1) + wl[3] * sp[b]->NodeVel(x, j + 1);
+        const Vec3 a_right = wr[0] * sp[b]->NodePos(x, j + 1) + wr[1] * sp[b]->NodeVel(x, j + 1) +
+                             wr[2] * sp[b]->NodePos(x, j + 2) + wr[3] * sp[b]->NodeVel(x, j + 2);
+        g.segment<3>(6 * j + 3 * b) = a_left - a_right;
+      }
+    }
+  }
+
+  void Jacobian(const Eigen::VectorXd&, JacobianWriter& jac) const override {
+    const int n = static_cast<int>(m_.base_lin.segments().size()) - 1;
+    const PhaseSpline* sp[2] = {&m_.base_lin, &m_.base_ang};
+    for (int j = 0; j < n; ++j) {
+      double wl[4], wr[4];
+      Weights(j, wl, wr);
+      // coefficients for nodes j, j+1, j+2 (pos, vel)
+      const double cp[3] = {wl[0], wl[2] - wr[0], -wr[2]};
+      const double cv[3] = {wl[1], wl[3] - wr[1], -wr[3]};
+      for (int b = 0; b < 2; ++b) {
+        for (int d = 0; d < 3; ++d) {
+          const int row = 6 * j + 3 * b + d;
+          for (int q = 0; q < 3; ++q) {
+            const auto& node = sp[b]->nodes()[j + q];
+            jac.Add(row, node.pos_var + d, cp[q]);
+            jac.Add(row, node.vel_var + d, cv[q]);
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  void Weights(int j, double* wl, double* wr) const {
+    const auto& segs = m_.base_lin.segments();
+    std::vector<double> d;
+    m_.base_lin.Durations(Eigen::VectorXd(), d);
+    const double T = d[0] / segs[j].count;
+    const HermiteWeights hl = ComputeHermiteWeights(T, T);
+    const HermiteWeights hr = ComputeHermiteWeights(0, T);
+    for (int q = 0; q < 4; ++q) {
+      wl[q] = hl.w[2][q];
+      wr[q] = hr.w[2][q];
+    }
+  }
+  const SrbdModel& m_;
+};
+
+// ---------------------------------------------------------------------------------------
+class RangeOfMotionConstraint : public ConstraintSet {
+ public:
+  RangeOfMotionConstraint(const SrbdModel& m, std::vector<double> times)
+      : ConstraintSet("range_of_motion", 3 * m.num_feet() * static_cast<int>(times.size())),
+        m_(m), times_(times) {
+    for (double t : times_) {
+      pat_lin_.push_back(m_.base_lin.PossibleNodes(t));
+      pat_ang_.push_back(m_.base_ang.PossibleNodes(t));
+      std::vector<std::vector<int>> pm;
+      for (int i = 0; i < m_.num_feet(); ++i) pm.push_back(m_.motion[i].PossibleNodes(t));
+      pat_motion_.push_back(pm);
+    }
+  }
+
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    int row = 0;
+    for (size_t k = 0; k < times_.size(); ++k)
+      for (const auto& foot : m_.robot.feet) {
+        lo.segment<3>(row) = -foot.range_of_motion;
+        hi.segment<3>(row) = foot.range_of_motion;
+        row += 3;
+      }
+  }
+
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    auto lin = m_.base_lin.MakeEval(), ang = m_.base_ang.MakeEval();
+    int row = 0;
+    for (size_t k = 0; k < times_.size(); ++k) {
+      m_.base_lin.Evaluate(x, times_[k], lin);
+      m_.base_ang.Evaluate(x, times_[k], ang);
+      const EulerZyx eu(ang.value[0]);
+      for (int i = 0; i < m_.num_feet(); ++i) {
+        auto mot = m_.motion[i].MakeEval();
+        m_.motion[i].Evaluate(x, times_[k], mot);
+        g.segment<3>(row) = eu.R.transpose() * (mot.value[0] - lin.value[0]) -
+                            m_.robot.feet[i].nominal_B;
+        row += 3;
+      }
+    }
+  }
+
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    auto lin = m_.base_lin.MakeEval(), ang = m_.base_ang.MakeEval();
+    std::vector<PhaseSpline::Eval> mot;
+    for (int i = 0; i < m_.num_feet(); ++i) mot.push_back(m_.motion[i].MakeEval());
+    int row = 0;
+    for (size_t k = 0; k < times_.size(); ++k) {
+      m_.base_lin.Evaluate(x, times_[k], lin);
+      m_.base_ang.Evaluate(x, times_[k], ang);
+      const EulerZyx eu(ang.value[0]);
+      for (int i = 0; i < m_.num_feet(); ++i) {
+        m_.motion[i].Evaluate(x, times_[k], mot[i]);
+        const Vec3 rel = mot[i].value[0] - lin.value[0];
+        Mat3 J_e;
+        for (int c = 0; c < 3; ++c) J_e.col(c) = eu.dR[c].transpose() * rel;
+        for (int d = 0; d < 3; ++d) {
+          const Vec3 w_p = eu.R.col(d);
+          const Vec3 w_r = -w_p;
+          const Vec3 w_e = J_e.row(d).transpose();
+          m_.base_lin.EmitRow(jac, row, lin, pat_lin_[k], &w_r, nullptr, nullptr);
+          m_.base_ang.EmitRow(jac, row, ang, pat_ang_[k], &w_e, nullptr, nullptr);
+          m_.motion[i].EmitRow(jac, row, mot[i], pat_motion_[k][i], &w_p, nullptr, nullptr);
+          ++row;
+        }
+      }
+    }
+  }
+
+ private:
+  const SrbdModel& m_;
+  std::vector<double> times_;
+  std::vector<std::vector<int>> pat_lin_, pat_ang_;
+  std::vector<std::vector<std::vector<int>>> pat_motion_;
+};
+
+// ---------------------------------------------------------------------------------------
+/// Rows on single motion nodes: stance nodes on the terrain, swing nodes above it.
+class TerrainConstraint : public ConstraintSet {
+ public:
+  explicit TerrainConstraint(const SrbdModel& m) : ConstraintSet("terrain", 0), m_(m) {
+    for (int i = 0; i < m.num_feet(); ++i)
+      for (int n = 0; n < m.motion[i].num_nodes(); ++n)
+        rows_.push_back({i, n, m.motion[i].NodeIsConstant(n)});
+    set_rows(static_cast<int>(rows_.size()));
+  }
+
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      lo[r] = 0;
+      hi[r] = rows_[r].stance ? 0 : kInf;
+    }
+  }
+
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      const Vec3 p = m_.motion[rows_[r].foot].NodePos(x, rows_[r].node);
+      g[r] = p.z() - m_.terrain.Height(p.x(), p.y());
+    }
+  }
+
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      const auto& spline = m_.motion[rows_[r].foot];
+      const Vec3 p = spline.NodePos(x, rows_[r].node);
+      const Eigen::Vector2d grad = m_.terrain.Gradient(p.x(), p.y());
+      const int v = spline.nodes()[rows_[r].node].pos_var;
+      jac.Add(r, v, -grad.x());
+      jac.Add(r, v + 1, -grad.y());
+      jac.Add(r, v + 2, 1.0);
+    }
+  }
+
+ private:
+  struct Row {
+    int foot, node;
+    bool stance;
+  };
+  const SrbdModel& m_;
+  std::vector<Row> rows_;
+};
+
+// ---------------------------------------------------------------------------------------
+class SwingClearanceConstraint : public ConstraintSet {
+ public:
+  SwingClearanceConstraint(const SrbdModel& m, int samples, double clearance)
+      : ConstraintSet("swing_clearance", 0), m_(m), clearance_(clearance) {
+    for (int i = 0; i < m.num_feet(); ++i) {
+      const auto& segs = m.motion[i].segments();
+      for (int s = 0; s < static_cast<int>(segs.size()); ++s) {
+        if (segs[s].constant) continue;
+        for (int j = 1; j <= samples; ++j)
+          rows_.push_back({i, s, static_cast<double>(j) / (samples + 1)});
+      }
+    }
+    set_rows(static_cast<int>(rows_.size()));
+  }
+
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    lo.setConstant(clearance_);
+    hi.setConstant(kInf);
+  }
+
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      Point pt = Compute(x, rows_[r], false);
+      g[r] = pt.p.z() - m_.terrain.Height(pt.p.x(), pt.p.y());
+    }
+  }
+
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      const Row& row = rows_[r];
+      const auto& spline = m_.motion[row.foot];
+      const auto& seg = spline.segments()[row.segment];
+      Point pt = Compute(x, row, true);
+      const Eigen::Vector2d grad = m_.terrain.Gradient(pt.p.x(), pt.p.y());
+      const Vec3 dg_dp(-grad.x(), -grad.y(), 1.0);
+      const int nodes[2] = {seg.node0, seg.node1};
+      for (int q = 0; q < 2; ++q) {
+        const auto& node = spline.nodes()[nodes[q]];
+        if (node.pos_var >= 0)
+          for (int d = 0; d < 3; ++d) jac.Add(r, node.pos_var + d, dg_dp[d] * pt.w[2 * q]);
+        if (node.vel_var >= 0)
+          for (int d = 0; d < 3; ++d) jac.Add(r, node.vel_var + d, dg_dp[d] * pt.w[2 * q + 1]);
+      }
+      for (int m = 0; m < spline.num_duration_vars(); ++m)
+        jac.Add(r, spline.duration_vars()[m], dg_dp.dot(pt.dp_dT) * pt.d_T[m]);
+    }
+  }
+
+ private:
+  struct Row {
+    int foot, segment;
+    double fraction;
+  };
+  struct Point {
+    Vec3 p, dp_dT;
+    double w[4];
+    std::vector<double> d_T;
+  };
+
+  Point Compute(const Eigen::VectorXd& x, const Row& row, bool with_jac) const {
+    const auto& spline = m_.motion[row.foot];
+    const auto& seg = spline.segments()[row.segment];
+    std::vector<double> dur;
+    spline.Durations(x, dur);
+    Point pt;
+    pt.d_T.resize(spline.num_duration_vars());
+    std::vector<double> d_t0(spline.num_duration_vars());
+    double t0, T;
+    spline.SegmentTiming(dur, row.segment, t0, T, d_t0.data(), pt.d_T.data());
+    const double tau = row.fraction * T;
+    const HermiteWeights h = ComputeHermiteWeights(tau, T);
+    const Vec3 q[4] = {spline.NodePos(x, seg.node0), spline.NodeVel(x, seg.node0),
+                       spline.NodePos(x, seg.node1), spline.NodeVel(x, seg.node1)};
+    pt.p.setZero();
+    pt.dp_dT.setZero();
+    for (int j = 0; j < 4; ++j) {
+      pt.w[j] = h.w[0][j];
+      pt.p += h.w[0][j] * q[j];
+      if (with_jac) pt.dp_dT += (h.dT[0][j] + row.fraction * h.w[1][j]) * q[j];
+    }
+    return pt;
+  }
+
+  const SrbdModel& m_;
+  double clearance_;
+  std::vector<Row> rows_;
+};
+
+// ---------------------------------------------------------------------------------------
+class ForceConstraint : public ConstraintSet {
+ public:
+  explicit ForceConstraint(const SrbdModel& m) : ConstraintSet("force", 0), m_(m) {
+    for (int i = 0; i < m.num_feet(); ++i) {
+      const auto& spline = m.force[i];
+      const auto& segs = spline.segments();
+      for (int s = 0; s < static_cast<int>(segs.size()); ++s) {
+        if (segs[s].constant) continue;
+        const int stance_node = m.StanceNode(i, segs[s].phase);
+        const bool last = segs[s].index == segs[s].count - 1;
+        for (int b = 0; b < 4; ++b) {
+          if (b == 0 && spline.nodes()[segs[s].node0].pos_var < 0) continue;
+          if (b == 3 && (!last || spline.nodes()[segs[s].node1].pos_var < 0)) continue;
+          points_.push_back({i, s, b, stance_node});
+        }
+      }
+    }
+    set_rows(5 * static_cast<int>(points_.size()));
+  }
+
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    for (size_t k = 0; k < points_.size(); ++k) {
+      lo[5 * k] = 0;
+      hi[5 * k] = m_.robot.max_normal_force;
+      for (int j = 1; j < 5; ++j) {
+        lo[5 * k + j] = -kInf;
+        hi[5 * k + j] = 0;
+      }
+    }
+  }
+
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    for (size_t k = 0; k < points_.size(); ++k) {
+      const Point pt = Compute(x, points_[k]);
+      const double mu = m_.terrain.friction();
+      const double fn = pt.f.dot(pt.n);
+      g[5 * k] = fn;
+      g[5 * k + 1] = pt.f.dot(pt.t1) - mu * fn;
+      g[5 * k + 2] = -pt.f.dot(pt.t1) - mu * fn;
+      g[5 * k + 3] = pt.f.dot(pt.t2) - mu * fn;
+      g[5 * k + 4] = -pt.f.dot(pt.t2) - mu * fn;
+    }
+  }
+
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    const double mu = m_.terrain.friction();
+    for (size_t k = 0; k < points_.size(); ++k) {
+      const PointRef& ref = points_[k];
+      const Point pt = Compute(x, ref);
+      const auto& spline = m_.force[ref.foot];
+      const auto& seg = spline.segments()[ref.segment];
+      const Vec3 p = m_.motion[ref.foot].NodePos(x, ref.stance_node);
+      const auto Jn = m_.terrain.NormalJacobian(p.x(), p.y());
+      const auto Jt1 = m_.terrain.TangentXJacobian(p.x(), p.y());
+      const auto Jt2 = m_.terrain.TangentYJacobian(p.x(), p.y());
+      // Row directions a_r (g_r = a_r . f) and their derivatives w.r.t. foot x, y.
+      Vec3 a[5] = {pt.n, pt.t1 - mu * pt.n, -pt.t1 - mu * pt.n, pt.t2 - mu * pt.n,
+                   -pt.t2 - mu * pt.n};
+      Eigen::Matrix<double, 3, 2> da[5] = {Jn, Jt1 - mu * Jn, -Jt1 - mu * Jn, Jt2 - mu * Jn,
+                                          -Jt2 - mu * Jn};
+      const int nodes[2] = {seg.node0, seg.node1};
+      const int foot_var = m_.motion[ref.foot].nodes()[ref.stance_node].pos_var;
+      for (int r = 0; r < 5; ++r) {
+        const int row = 5 * k + r;
+        for (int q = 0; q < 2; ++q) {
+          const auto& node = spline.nodes()[nodes[q]];
+          if (node.pos_var >= 0)
+            for (int d = 0; d < 3; ++d) jac.Add(row, node.pos_var + d, a[r][d] * pt.c[2 * q]);
+          if (node.vel_var >= 0)
+            for (int d = 0; d < 3; ++d)
+              jac.Add(row, node.vel_var + d, a[r][d] * pt.c[2 * q + 1]);
+        }
+        const Eigen::Vector2d dxy = da[r].transpose() * pt.f;
+        jac.Add(row, foot_var, dxy.x());
+        jac.Add(row, foot_var + 1, dxy.y());
+        for (int m = 0; m < spline.num_duration_vars(); ++m)
+          jac.Add(row, spline.duration_vars()[m], a[r].dot(pt.df_dT) * pt.d_T[m]);
+      }
+    }
+  }
+
+ private:
+  struct PointRef {
+    int foot, segment, bezier, stance_node;
+  };
+  struct Point {
+    Vec3 f, df_dT, n, t1, t2;
+    double c[4];
+    std::vector<double> d_T;
+  };
+
+  Point Compute(const Eigen::VectorXd& x, const PointRef& ref) const {
+    const auto& spline = m_.force[ref.foot];
+    const auto& seg = spline.segments()[ref.segment];
+    std::vector<double> dur;
+    spline.Durations(x, dur);
+    Point pt;
+    pt.d_T.resize(spline.num_duration_vars());
+    std::vector<double> d_t0(spline.num_duration_vars());
+    double t0, T;
+    spline.SegmentTiming(dur, ref.segment, t0, T, d_t0.data(), pt.d_T.data());
+    const BezierWeights bw = ComputeBezierWeights(T);
+    const Vec3 q[4] = {spline.NodePos(x, seg.node0), spline.NodeVel(x, seg.node0),
+                       spline.NodePos(x, seg.node1), spline.NodeVel(x, seg.node1)};
+    pt.f.setZero();
+    pt.df_dT.setZero();
+    for (int j = 0; j < 4; ++j) {
+      pt.c[j] = bw.c[ref.bezier][j];
+      pt.f += bw.c[ref.bezier][j] * q[j];
+      pt.df_dT += bw.dT[ref.bezier][j] * q[j];
+    }
+    const Vec3 p = m_.motion[ref.foot].NodePos(x, ref.stance_node);
+    pt.n = m_.terrain.Normal(p.x(), p.y());
+    pt.t1 = m_.terrain.TangentX(p.x(), p.y());
+    pt.t2 = m_.terrain.TangentY(p.x(), p.y());
+    return pt;
+  }
+
+  const SrbdModel& m_;
+  std::vector<PointRef> points_;
+};
+
+// ---------------------------------------------------------------------------------------
+class SwingConstraint : public ConstraintSet {
+ public:
+  explicit SwingConstraint(const SrbdModel& m) : ConstraintSet("swing", 0), m_(m) {
+    for (int i = 0; i < m.num_feet(); ++i) {
+      const auto& spline = m.motion[i];
+      for (int k = 0; k < spline.num_phases(); ++k) {
+        if (spline.phases()[k].constant) continue;
+        const int s0 = spline.PhaseFirstSegment(k);
+        const int n = spline.phases()[k].polys;
+        const int a = spline.segments()[s0].node0, b = spline.segments()[s0 + n - 1].node1;
+        if (!spline.NodeIsConstant(a) || !spline.NodeIsConstant(b)) continue;
+        for (int j = 1; j < n; ++j) rows_.push_back({i, k, a, b, a + j, double(j) / n});
+      }
+    }
+    set_rows(4 * static_cast<int>(rows_.size()));
+  }
+
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    lo.setZero();
+    hi.setZero();
+  }
+
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    std::vector<double> dur;
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      const Row& row = rows_[r];
+      const auto& spline = m_.motion[row.foot];
+      spline.Durations(x, dur);
+      const double d = std::max(dur[row.phase], 1e-3);
+      const Vec3 A = spline.NodePos(x, row.a), B = spline.NodePos(x, row.b);
+      const Vec3 P = spline.NodePos(x, row.mid), V = spline.NodeVel(x, row.mid);
+      const Vec3 gp = P - (A + row.frac * (B - A));
+      const Vec3 gv = V - (B - A) / d;
+      g.segment<2>(4 * r) = gp.head<2>();
+      g.segment<2>(4 * r + 2) = gv.head<2>();
+    }
+  }
+
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    std::vector<double> dur;
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      const Row& row = rows_[r];
+      const auto& spline = m_.motion[row.foot];
+      spline.Durations(x, dur);
+      const double d = std::max(dur[row.phase], 1e-3);
+      const Vec3 A = spline.NodePos(x, row.a), B = spline.NodePos(x, row.b);
+      const int va = spline.nodes()[row.a].pos_var, vb = spline.nodes()[row.b].pos_var;
+      const int vp = spline.nodes()[row.mid].pos_var, vv = spline.nodes()[row.mid].vel_var;
+      for (int c = 0; c < 2; ++c) {
+        const int rp = 4 * r + c, rv = 4 * r + 2 + c;
+        jac.Add(rp, vp + c, 1.0);
+        jac.Add(rp, va + c, -(1 - row.frac));
+        jac.Add(rp, vb + c, -row.frac);
+        jac.Add(rv, vv + c, 1.0);
+        jac.Add(rv, va + c, 1.0 / d);
+        jac.Add(rv, vb + c, -1.0 / d);
+        for (int m = 0; m < spline.num_duration_vars(); ++m)
+          jac.Add(rv, spline.duration_vars()[m],
+                  (B[c] - A[c]) / (d * d) * spline.DurationDerivative(row.phase, m));
+      }
+    }
+  }
+
+ private:
+  struct Row {
+    int foot, phase, a, b, mid;
+    double frac;
+  };
+  const SrbdModel& m_;
+  std::vector<Row> rows_;
+};
+
+// ---------------------------------------------------------------------------------------
+class TotalDurationConstraint : public ConstraintSet {
+ public:
+  explicit TotalDurationConstraint(const SrbdModel& m)
+      : ConstraintSet("total_duration", m.num_feet()), m_(m) {}
+
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    const auto& b = m_.problem.gait.phase_duration_bounds;
+    for (int i = 0; i < m_.num_feet(); ++i) {
+      lo[i] = m_.horizon - b[1];
+      hi[i] = m_.horizon - b[0];
+    }
+  }
+
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    for (int i = 0; i < m_.num_feet(); ++i) {
+      double s = 0;
+      for (int v : m_.motion[i].duration_vars()) s += x[v];
+      g[i] = s;
+    }
+  }
+
+  void Jacobian(const Eigen::VectorXd&, JacobianWriter& jac) const override {
+    for (int i = 0; i < m_.num_feet(); ++i)
+      for (int v : m_.motion[i].duration_vars()) jac.Add(i, v, 1.0);
+  }
+
+ private:
+  const SrbdModel& m_;
+};
+
+}  // namespace
+
+std::unique_ptr<ConstraintSet> MakeDynamicsConstraint(const SrbdModel& m,
+                                                      const std::vector<double>& times) {
+  return std::make_unique<DynamicsConstraint>(m, times);
+}
+std::unique_ptr<ConstraintSet> MakeBaseAccelerationContinuity(const SrbdModel& m) {
+  return std::make_unique<BaseAccelerationContinuity>(m);
+}
+std::unique_ptr<ConstraintSet> MakeRangeOfMotionConstraint(const SrbdModel& m,
+                                                           const std::vector<double>& times) {
+  return std::make_unique<RangeOfMotionConstraint>(m, times);
+}
+std::unique_ptr<ConstraintSet> MakeTerrainConstraint(const SrbdModel& m) {
+  return std::make_unique<TerrainConstraint>(m);
+}
+std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(const SrbdModel& m, int samples,
+                                                            double clearance) {
+  return std::make_unique<SwingClearanceConstraint>(m, samples, clearance);
+}
+std::unique_ptr<ConstraintSet> MakeForceConstraint(const SrbdModel& m) {
+  return std::make_unique<ForceConstraint>(m);
+}
+std::unique_ptr<ConstraintSet> MakeSwingConstraint(const SrbdModel& m) {
+  return std::make_unique<SwingConstraint>(m);
+}
+std::unique_ptr<ConstraintSet> MakeTotalDurationConstraint(const SrbdModel& m) {
+  return std::make_unique<TotalDurationConstraint>(m);
+}
+
+}  // namespace towr

@@ -1,0 +1,45 @@
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "formulations/srbd_phase/srbd_model.h"
+#include "nlp/nlp.h"
+
+namespace towr {
+
+/// Single-rigid-body dynamics (thesis 5.2) at times t_k = k dt_dynamics (and T):
+///   g_lin = r'' + g e_z - sum f_i / m                          = 0   [m/s^2]
+///   g_ang = I_W w' + w x (I_W w) - sum (p_i - r) x f_i         = 0   [N m]
+/// with I_W = R I_B R^T, w = M(e) e', w' = M e'' + M' e' (math/euler_zyx.h).
+std::unique_ptr<ConstraintSet> MakeDynamicsConstraint(const SrbdModel& m,
+                                                      const std::vector<double>& times);
+
+/// Base linear and angular acceleration continuous at the base polynomial junctions [m/s^2].
+std::unique_ptr<ConstraintSet> MakeBaseAccelerationContinuity(const SrbdModel& m);
+
+/// Range of motion (thesis 5.1): -b <= R^T (p_i - r) - p_nominal_i <= b [m] at `times`.
+std::unique_ptr<ConstraintSet> MakeRangeOfMotionConstraint(const SrbdModel& m,
+                                                           const std::vector<double>& times);
+
+/// Foot height on the terrain in stance (5.7): p_z - h(p_x, p_y) = 0 for every stance node,
+/// and >= 0 for every swing node [m].
+std::unique_ptr<ConstraintSet> MakeTerrainConstraint(const SrbdModel& m);
+
+/// Swing polynomials above the terrain between nodes: p_z(s T) - h(p_xy(s T)) >= clearance
+/// at fractions s = j/(samples+1) of every swing piece [m].
+std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(const SrbdModel& m, int samples,
+                                                            double clearance);
+
+/// Unilateral force, normal-force limit and friction pyramid (5.8, 5.9) on every free force
+/// node and on the inner Bezier control points of every stance force piece. By the convex
+/// hull property the whole cubic force piece then stays in the (convex) pyramid [N].
+std::unique_ptr<ConstraintSet> MakeForceConstraint(const SrbdModel& m);
+
+/// Swing shape: inner swing nodes on the straight line between the footholds (xy) and
+/// moving with the mean swing velocity (xy) [m], [m/s].
+std::unique_ptr<ConstraintSet> MakeSwingConstraint(const SrbdModel& m);
+
+/// Last phase of each foot within the duration bounds: T - hi <= sum of other phases <= T - lo.
+std::unique_ptr<ConstraintSet> MakeTotalDurationConstraint(const SrbdModel& m);
+
+}  // namespace towr

@@ -1,0 +1,345 @@
+#include "formulations/srbd_phase/srbd_phase.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "formulations/srbd_phase/srbd_constraints.h"
+#include "math/euler_zyx.h"
+
+namespace towr {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Vec3 = Eigen::Vector3d;
+
+std::vector<double> Grid(double horizon, double dt) {
+  std::vector<double> t;
+  const int n = static_cast<int>(std::floor(horizon / dt + 1e-9));
+  for (int k = 0; k <= n; ++k) t.push_back(k * dt);
+  if (horizon - t.back() > 1e-9) t.push_back(horizon);
+  return t;
+}
+
+/// Initial guess for the base position at time t: straight line from start to goal, raised
+/// where the terrain rises above it (pits and gaps are ignored).
+Vec3 BasePosGuess(const Problem& p, const Terrain& terrain, double t) {
+  const double s = t / p.duration;
+  Vec3 r = (1 - s) * p.initial.base.pos + s * p.goal.base.pos;
+  const double standing = terrain.Height(r.x(), r.y()) + p.robot.NominalHeight();
+  r.z() = std::max(r.z(), standing);
+  return r;
+}
+
+Vec3 BaseRpyGuess(const Problem& p, double t) {
+  const double s = t / p.duration;
+  return (1 - s) * p.initial.base.rpy + s * p.goal.base.rpy;
+}
+
+Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double t) {
+  const Vec3 r = BasePosGuess(p, terrain, t);
+  const double yaw = BaseRpyGuess(p, t).z();
+  const Eigen::Vector2d nom = p.robot.feet[foot].nominal_B.head<2>();
+  Vec3 f;
+  f.x() = r.x() + std::cos(yaw) * nom.x() - std::sin(yaw) * nom.y();
+  f.y() = r.y() + std::sin(yaw) * nom.x() + std::cos(yaw) * nom.y();
+  f.z() = terrain.Height(f.x(), f.y());
+  return f;
+}
+
+}  // namespace
+
+SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
+                                           const ContactSchedule& schedule)
+    : problem_(problem),
+      terrain_(terrain),
+      model_(std::make_unique<SrbdModel>(problem, terrain, schedule)) {
+  AddVariables();
+  AddConstraints();
+  nlp_.Finalize();
+}
+
+void SrbdPhaseFormulation::AddVariables() {
+  const Problem& p = problem_;
+  SrbdModel& m = *model_;
+  const double T = p.duration;
+
+  // Base linear and angular node splines (position and derivative per node).
+  auto add_base = [&](PhaseSpline& spline, const std::string& name, bool angular) {
+    const int nn = spline.num_nodes();
+    VariableSet v;
+    v.name = name;
+    v.initial.setZero(6 * nn);
+    v.lower.setConstant(6 * nn, -kInf);
+    v.upper.setConstant(6 * nn, kInf);
+    const double dt = T / (nn - 1);
+    for (int n = 0; n < nn; ++n) {
+      const double t = n * dt;
+      Vec3 pos, vel;
+      if (angular) {
+        pos = BaseRpyGuess(p, t);
+        vel = (p.goal.base.rpy - p.initial.base.rpy) / T;
+      } else {
+        pos = BasePosGuess(p, terrain_, t);
+        const double h = std::min(dt, T - t);
+        vel = (BasePosGuess(p, terrain_, std::min(t + h, T)) -
+               BasePosGuess(p, terrain_, std::max(t - dt, 0.0))) /
+              (std::min(t + h, T) - std::max(t - dt, 0.0));
+      }
+      v.initial.segment<3>(6 * n) = pos;
+      v.initial.segment<3>(6 * n + 3) = vel;
+    }
+    // Initial state fixed; goal state bounded (free coordinates stay open).
+    const BaseState& s0 = p.initial.base;
+    const BaseState& sg = p.goal.base;
+    Vec3 pos0 = angular ? s0.rpy : s0.pos;
+    Vec3 vel0 = s0.lin_vel;
+    Vec3 posg = angular ? sg.rpy : sg.pos;
+    Vec3 velg = sg.lin_vel;
+    if (angular) {
+      vel0 = EulerZyx(s0.rpy).M.inverse() * s0.ang_vel;
+      velg = EulerZyx(sg.rpy).M.inverse() * sg.ang_vel;
+    }
+    const char* names_lin[3] = {"x", "y", "z"};
+    const char* names_ang[3] = {"roll", "pitch", "yaw"};
+    const int last = 6 * (nn - 1);
+    for (int d = 0; d < 3; ++d) {
+      v.lower[d] = v.upper[d] = v.initial[d] = pos0[d];
+      v.lower[3 + d] = v.upper[3 + d] = v.initial[3 + d] = vel0[d];
+      if (!p.goal.IsFree(angular ? names_ang[d] : names_lin[d])) {
+        v.lower[last + d] = v.upper[last + d] = v.initial[last + d] = posg[d];
+      }
+      v.lower[last + 3 + d] = v.upper[last + 3 + d] = v.initial[last + 3 + d] = velg[d];
+    }
+    const int offset = nlp_.AddVariables(v);
+    for (int n = 0; n < nn; ++n) {
+      spline.nodes()[n].pos_var = offset + 6 * n;
+      spline.nodes()[n].vel_var = offset + 6 * n + 3;
+    }
+  };
+  add_base(m.base_lin, "base_lin", false);
+  add_base(m.base_ang, "base_ang", true);
+
+  const auto& feet = p.robot.feet;
+  for (int i = 0; i < m.num_feet(); ++i) {
+    const FootPhases& fp = m.schedule[i];
+    // Phase start times of the initial schedule.
+    std::vector<double> start = {0};
+    for (double d : fp.durations) start.push_back(start.back() + d);
+
+    // --- durations (shared by the foot's motion and force splines)
+    std::vector<int> dur_vars;
+    if (p.gait.optimize_timing && fp.durations.size() > 1) {
+      VariableSet v;
+      v.name = "durations_" + feet[i].name;
+      const int nd = static_cast<int>(fp.durations.size()) - 1;
+      v.initial.resize(nd);
+      v.lower.setConstant(nd, p.gait.phase_duration_bounds[0]);
+      v.upper.setConstant(nd, p.gait.phase_duration_bounds[1]);
+      for (int k = 0; k < nd; ++k)
+        v.initial[k] = std::clamp(fp.durations[k], v.lower[k], v.upper[k]);
+      const int offset = nlp_.AddVariables(v);
+      for (int k = 0; k < nd; ++k) dur_vars.push_back(offset + k);
+    }
+
+    // --- foot motion: stance nodes hold a position, swing nodes position and velocity
+    PhaseSpline& mot = m.motion[i];
+    std::vector<Vec3> node_pos(mot.num_nodes(), Vec3::Zero());
+    std::vector<bool> node_set(mot.num_nodes(), false);
+    for (int k = 0; k < mot.num_phases(); ++k) {
+      if (!mot.phases()[k].constant) continue;
+      const int n = m.StanceNode(i, k);
+      const double tc = 0.5 * (start[k] + start[k + 1]);
+      node_pos[n] = (k == 0) ? p.initial.feet[i] : NominalFoothold(p, terrain_, i, tc);
+      node_set[n] = true;
+    }
+    if (!node_set[0]) {  // starts in swing
+      node_pos[0] = p.initial.feet[i];
+      node_set[0] = true;
+    }
+    const int last_node = mot.num_nodes() - 1;
+    if (!node_set[last_node]) {
+      node_pos[last_node] = NominalFoothold(p, terrain_, i, T);
+      node_set[last_node] = true;
+    }
+    // Inner swing nodes: on the line between the neighbouring set nodes, lifted.
+    std::vector<Vec3> node_vel(mot.num_nodes(), Vec3::Zero());
+    for (int k = 0; k < mot.num_phases(); ++k) {
+      if (mot.phases()[k].constant) continue;
+      const int s0 = mot.PhaseFirstSegment(k);
+      const int n = mot.phases()[k].polys;
+      const int a = mot.segments()[s0].node0, b = mot.segments()[s0 + n - 1].node1;
+      const double d = std::max(fp.durations[k], 1e-3);
+      for (int j = 1; j < n; ++j) {
+        const double s = static_cast<double>(j) / n;
+        Vec3 q = (1 - s) * node_pos[a] + s * node_pos[b];
+        const double lift = 0.1 * std::sin(M_PI * s);
+        q.z() = std::max({node_pos[a].z(), node_pos[b].z(), terrain_.Height(q.x(), q.y())}) + lift;
+        node_pos[a + j] = q;
+        node_vel[a + j] = (node_pos[b] - node_pos[a]) / d;
+        node_vel[a + j].z() = 0;
+      }
+    }
+    {
+      VariableSet v;
+      v.name = "motion_" + feet[i].name;
+      std::vector<double> init, lo, hi;
+      std::vector<int> pos_local(mot.num_nodes(), -1), vel_local(mot.num_nodes(), -1);
+      for (int n = 0; n < mot.num_nodes(); ++n) {
+        pos_local[n] = static_cast<int>(init.size());
+        for (int d = 0; d < 3; ++d) {
+          init.push_back(node_pos[n][d]);
+          lo.push_back(-kInf);
+          hi.push_back(kInf);
+        }
+        if (!mot.NodeIsConstant(n)) {
+          vel_local[n] = static_cast<int>(init.size());
+          for (int d = 0; d < 3; ++d) {
+            init.push_back(node_vel[n][d]);
+            lo.push_back(-kInf);
+            hi.push_back(kInf);
+          }
+        }
+      }
+      // Initial foot position fixed (xy; z too if the foot starts in the air).
+      const int dims = mot.NodeIsConstant(0) ? 2 : 3;
+      for (int d = 0; d < dims; ++d) lo[d] = hi[d] = init[d] = p.initial.feet[i][d];
+      if (dims == 3) {  // starts in swing: initial foot velocity zero
+        for (int d = 0; d < 3; ++d) lo[vel_local[0] + d] = hi[vel_local[0] + d] = init[vel_local[0] + d] = 0;
+      }
+      v.initial = Eigen::Map<Eigen::VectorXd>(init.data(), init.size());
+      v.lower = Eigen::Map<Eigen::VectorXd>(lo.data(), lo.size());
+      v.upper = Eigen::Map<Eigen::VectorXd>(hi.data(), hi.size());
+      const int offset = nlp_.AddVariables(v);
+      for (int n = 0; n < mot.num_nodes(); ++n) {
+        mot.nodes()[n].pos_var = offset + pos_local[n];
+        mot.nodes()[n].vel_var = vel_local[n] < 0 ? -1 : offset + vel_local[n];
+      }
+    }
+
+    // --- forces: nodes of stance pieces are variables, swing (constant) nodes are zero
+    PhaseSpline& frc = m.force[i];
+    {
+      VariableSet v;
+      v.name = "force_" + feet[i].name;
+      std::vector<double> init;
+      std::vector<int> local(frc.num_nodes(), -1);
+      // Node times along the initial schedule.
+      std::vector<double> node_time(frc.num_nodes(), 0);
+      for (const auto& seg : frc.segments()) {
+        const double d = fp.durations[seg.phase];
+        node_time[seg.node0] = start[seg.phase] + d * seg.index / seg.count;
+        node_time[seg.node1] = start[seg.phase] + d * (seg.index + 1) / seg.count;
+      }
+      for (int n = 0; n < frc.num_nodes(); ++n) {
+        if (frc.NodeIsConstant(n)) continue;
+        local[n] = static_cast<int>(init.size());
+        // Statics: weight shared by the feet in contact at that time.
+        int in_contact = 0;
+        for (int j = 0; j < m.num_feet(); ++j) {
+          const FootPhases& q = m.schedule[j];
+          double s = 0;
+          bool c = q.contact_at_start;
+          for (size_t k = 0; k + 1 < q.durations.size(); ++k) {
+            if (node_time[n] < s + q.durations[k]) break;
+            s += q.durations[k];
+            c = !c;
+          }
+          in_contact += c ? 1 : 0;
+        }
+        const double fz = in_contact > 0 ? p.robot.mass * kGravity / in_contact : 0.0;
+        const double vals[6] = {0, 0, fz, 0, 0, 0};
+        init.insert(init.end(), vals, vals + 6);
+      }
+      v.initial = Eigen::Map<Eigen::VectorXd>(init.data(), init.size());
+      v.lower.setConstant(init.size(), -kInf);
+      v.upper.setConstant(init.size(), kInf);
+      const int offset = nlp_.AddVariables(v);
+      for (int n = 0; n < frc.num_nodes(); ++n) {
+        frc.nodes()[n].pos_var = local[n] < 0 ? -1 : offset + local[n];
+        frc.nodes()[n].vel_var = local[n] < 0 ? -1 : offset + local[n] + 3;
+      }
+    }
+    if (!dur_vars.empty()) {
+      const auto& b = p.gait.phase_duration_bounds;
+      mot.SetDurationVariables(dur_vars, b[0], b[1]);
+      frc.SetDurationVariables(dur_vars, b[0], b[1]);
+    }
+  }
+}
+
+void SrbdPhaseFormulation::AddConstraints() {
+  const SrbdModel& m = *model_;
+  const Discretization& disc = problem_.discretization;
+  nlp_.AddConstraint(MakeDynamicsConstraint(m, Grid(m.horizon, disc.dt_dynamics)));
+  if (m.base_lin.segments().size() > 1) nlp_.AddConstraint(MakeBaseAccelerationContinuity(m));
+  nlp_.AddConstraint(MakeRangeOfMotionConstraint(m, Grid(m.horizon, disc.dt_range_of_motion)));
+  nlp_.AddConstraint(MakeTerrainConstraint(m));
+  nlp_.AddConstraint(MakeSwingClearanceConstraint(m, 3, 0.0));
+  nlp_.AddConstraint(MakeForceConstraint(m));
+  nlp_.AddConstraint(MakeSwingConstraint(m));
+  if (problem_.gait.optimize_timing) nlp_.AddConstraint(MakeTotalDurationConstraint(m));
+}
+
+ContactSchedule SrbdPhaseFormulation::Schedule(const Eigen::VectorXd& x) const {
+  ContactSchedule s = model_->schedule;
+  for (int i = 0; i < model_->num_feet(); ++i) model_->motion[i].Durations(x, s[i].durations);
+  return s;
+}
+
+Trajectory SrbdPhaseFormulation::Sample(const Eigen::VectorXd& x, double dt) const {
+  const SrbdModel& m = *model_;
+  Trajectory traj;
+  for (const auto& f : m.robot.feet) traj.foot_names.push_back(f.name);
+  auto lin = m.base_lin.MakeEval(), ang = m.base_ang.MakeEval();
+  std::vector<PhaseSpline::Eval> mot, frc;
+  for (int i = 0; i < m.num_feet(); ++i) {
+    mot.push_back(m.motion[i].MakeEval());
+    frc.push_back(m.force[i].MakeEval());
+  }
+  const ContactSchedule sched = Schedule(x);
+  const int n = static_cast<int>(std::llround(m.horizon / dt));
+  for (int k = 0; k <= n; ++k) {
+    const double t = std::min(k * dt, m.horizon);
+    TrajectorySample s;
+    s.t = t;
+    m.base_lin.Evaluate(x, t, lin);
+    m.base_ang.Evaluate(x, t, ang);
+    s.base_pos = lin.value[0];
+    s.base_lin_vel = lin.value[1];
+    s.base_lin_acc = lin.value[2];
+    s.base_rpy = ang.value[0];
+    const EulerZyx eu(ang.value[0]);
+    s.base_ang_vel = eu.Omega(ang.value[1]);
+    s.base_ang_acc = eu.OmegaDot(ang.value[1], ang.value[2]);
+    for (int i = 0; i < m.num_feet(); ++i) {
+      m.motion[i].Evaluate(x, t, mot[i]);
+      m.force[i].Evaluate(x, t, frc[i]);
+      FootSample f;
+      f.pos = mot[i].value[0];
+      f.vel = mot[i].value[1];
+      f.force = frc[i].value[0];
+      const int phase = m.motion[i].segments()[mot[i].segment].phase;
+      f.contact = m.IsStance(i, phase);
+      s.feet.push_back(f);
+    }
+    traj.samples.push_back(std::move(s));
+  }
+  for (int i = 0; i < m.num_feet(); ++i) {
+    double t0 = 0;
+    for (int k = 0; k < static_cast<int>(sched[i].durations.size()); ++k) {
+      PhaseRecord r;
+      r.foot = i;
+      r.index = k;
+      r.contact = m.IsStance(i, k);
+      r.t_start = t0;
+      r.t_end = t0 + sched[i].durations[k];
+      if (r.contact) r.foothold = m.motion[i].NodePos(x, m.StanceNode(i, k));
+      t0 = r.t_end;
+      traj.phases.push_back(r);
+    }
+  }
+  return traj;
+}
+
+}  // namespace towr

@@ -1,0 +1,37 @@
+#pragma once
+#include <memory>
+
+#include "formulations/srbd_phase/srbd_model.h"
+#include "nlp/nlp.h"
+#include "output/trajectory.h"
+
+namespace towr {
+
+/// The srbd_phase formulation (thesis ch. 5): builds the NLP for a resolved problem
+/// (nominal values already replaced, see ResolveNominal) and turns a solution back into a
+/// sampled trajectory.
+class SrbdPhaseFormulation {
+ public:
+  SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
+                       const ContactSchedule& schedule);
+
+  Nlp& nlp() { return nlp_; }
+  const Nlp& nlp() const { return nlp_; }
+  const SrbdModel& model() const { return *model_; }
+
+  /// Samples the plan every dt (and at T) [s].
+  Trajectory Sample(const Eigen::VectorXd& x, double dt) const;
+  /// The phase durations of each foot at x.
+  ContactSchedule Schedule(const Eigen::VectorXd& x) const;
+
+ private:
+  void AddVariables();
+  void AddConstraints();
+
+  const Problem& problem_;
+  const Terrain& terrain_;
+  std::unique_ptr<SrbdModel> model_;
+  Nlp nlp_;
+};
+
+}  // namespace towr

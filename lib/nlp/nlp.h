@@ -1,0 +1,129 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace towr {
+
+/// Receives the non-zeros of a Jacobian row by row. Constraints must emit the same
+/// sequence of (row, col) pairs at every x (the sparsity pattern is fixed once); an entry may
+/// be emitted with value 0. Duplicate (row, col) pairs are summed.
+class JacobianWriter {
+ public:
+  enum class Mode { kStructure, kValues };
+  explicit JacobianWriter(Mode mode) : mode_(mode) {}
+  /// Emits one entry; `row` is relative to the constraint set, `col` a global variable index.
+  void Add(int row, int col, double value) {
+    if (mode_ == Mode::kStructure) {
+      rows_.push_back(row + row_offset_);
+      cols_.push_back(col);
+    }
+    values_.push_back(value);
+  }
+  void set_row_offset(int offset) { row_offset_ = offset; }
+  void Clear() { rows_.clear(); cols_.clear(); values_.clear(); }
+  const std::vector<int>& rows() const { return rows_; }
+  const std::vector<int>& cols() const { return cols_; }
+  const std::vector<double>& values() const { return values_; }
+  std::vector<double>& values() { return values_; }
+
+ private:
+  Mode mode_;
+  int row_offset_ = 0;
+  std::vector<int> rows_, cols_;
+  std::vector<double> values_;
+};
+
+/// A named block of decision variables with bounds and an initial guess.
+struct VariableSet {
+  std::string name;
+  int offset = 0;            ///< index of the first variable in the global vector
+  Eigen::VectorXd initial;   ///< initial guess
+  Eigen::VectorXd lower, upper;
+  int size() const { return static_cast<int>(initial.size()); }
+};
+
+/// A set of constraint rows lo <= g(x) <= hi. Constants live in the bounds, not in g(x).
+class ConstraintSet {
+ public:
+  ConstraintSet(std::string name, int rows) : name_(std::move(name)), rows_(rows) {}
+  virtual ~ConstraintSet() = default;
+  const std::string& name() const { return name_; }
+  int rows() const { return rows_; }
+  /// Fills lo and hi (size rows()).
+  virtual void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const = 0;
+  /// g(x) (size rows()); x is the full variable vector.
+  virtual void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const = 0;
+  /// Emits dg/dx; same (row, col) sequence at every x.
+  virtual void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const = 0;
+
+ protected:
+  void set_rows(int rows) { rows_ = rows; }
+
+ private:
+  std::string name_;
+  int rows_;
+};
+
+/// A cost term J(x) added to the objective.
+class CostTerm {
+ public:
+  explicit CostTerm(std::string name) : name_(std::move(name)) {}
+  virtual ~CostTerm() = default;
+  const std::string& name() const { return name_; }
+  virtual double Value(const Eigen::VectorXd& x) const = 0;
+  /// Adds dJ/dx to grad (size n).
+  virtual void AddGradient(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad) const = 0;
+
+ private:
+  std::string name_;
+};
+
+/// The NLP: variables, constraints, costs. Structure is fixed after Finalize().
+class Nlp {
+ public:
+  /// Adds a variable set; returns its offset in the global vector.
+  int AddVariables(VariableSet set);
+  void AddConstraint(std::unique_ptr<ConstraintSet> c) { constraints_.push_back(std::move(c)); }
+  void AddCost(std::unique_ptr<CostTerm> c) { costs_.push_back(std::move(c)); }
+  /// Computes row offsets and the Jacobian pattern (at the initial guess).
+  void Finalize();
+
+  int n_variables() const { return n_vars_; }
+  int n_constraints() const { return n_rows_; }
+  int n_jacobian_nonzeros() const { return static_cast<int>(pattern_rows_.size()); }
+  const std::vector<VariableSet>& variables() const { return variables_; }
+  const VariableSet& variable_set(const std::string& name) const;
+  const std::vector<std::unique_ptr<ConstraintSet>>& constraints() const { return constraints_; }
+  const std::vector<std::unique_ptr<CostTerm>>& costs() const { return costs_; }
+  int constraint_offset(int i) const { return row_offsets_[i]; }
+
+  Eigen::VectorXd InitialGuess() const;
+  void VariableBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const;
+  void ConstraintBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const;
+  double Objective(const Eigen::VectorXd& x) const;
+  void ObjectiveGradient(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad) const;
+  void Constraints(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const;
+  /// Jacobian values in the order of pattern_rows()/pattern_cols(). Throws std::logic_error
+  /// if a constraint emits a different number of entries than at Finalize().
+  void JacobianValues(const Eigen::VectorXd& x, double* values) const;
+  const std::vector<int>& pattern_rows() const { return pattern_rows_; }
+  const std::vector<int>& pattern_cols() const { return pattern_cols_; }
+  /// Largest violation of constraint and variable bounds at x.
+  double MaxViolation(const Eigen::VectorXd& x) const;
+
+ private:
+  std::vector<VariableSet> variables_;
+  std::vector<std::unique_ptr<ConstraintSet>> constraints_;
+  std::vector<std::unique_ptr<CostTerm>> costs_;
+  std::vector<int> row_offsets_;
+  std::vector<int> pattern_rows_, pattern_cols_;
+  int n_vars_ = 0;
+  int n_rows_ = 0;
+  bool finalized_ = false;
+  mutable JacobianWriter value_writer_{JacobianWriter::Mode::kValues};
+};
+
+}  // namespace towr

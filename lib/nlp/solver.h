@@ -1,0 +1,50 @@
+#pragma once
+#include <functional>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "nlp/nlp.h"
+
+namespace towr {
+
+/// Options passed to the NLP solver (mirrors the problem's `solver:` block).
+struct SolverOptions {
+  int max_iter = 3000;
+  double max_cpu_time = 60.0;   ///< [s]
+  double tol = 1e-4;
+  double constr_viol_tol = 1e-4;
+  std::string hessian = "limited-memory";
+  std::string linear_solver = "mumps";
+  int print_level = 0;          ///< Ipopt's own console output (0 = none)
+};
+
+/// One line of progress, reported after every solver iteration.
+struct IterationInfo {
+  int iteration = 0;
+  double objective = 0;
+  double constraint_violation = 0;  ///< [-] Ipopt's inf_pr
+  double elapsed_s = 0;             ///< [s] wall time since the start of the solve
+};
+
+struct SolverResult {
+  std::string status;       ///< solver's status name, e.g. "Solve_Succeeded"
+  bool converged = false;   ///< an optimal (or acceptable) point was found
+  int iterations = 0;
+  double objective = 0;
+  double solve_time_s = 0;  ///< [s] wall time inside the solver
+  double max_violation = 0; ///< largest constraint/bound violation at x
+  double eval_time_s = 0;   ///< [s] time spent in our function/Jacobian callbacks
+  Eigen::VectorXd x;
+};
+
+using ProgressCallback = std::function<void(const IterationInfo&)>;
+
+/// Solves the NLP with Ipopt (the only file that includes Ipopt is solver_ipopt.cc).
+/// Throws std::invalid_argument for unsupported options.
+SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCallback& progress);
+
+/// "3.11.9" or similar.
+std::string SolverVersion();
+
+}  // namespace towr

@@ -1,0 +1,229 @@
+// The only translation unit that includes Ipopt.
+// Ipopt 3.11 headers need to be told that <cstddef> exists.
+#ifndef HAVE_CSTDDEF
+#define HAVE_CSTDDEF
+#endif
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+#include <IpoptConfig.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "nlp/solver.h"
+
+namespace towr {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+/// Ipopt's TNLP view of an Nlp.
+class IpoptAdapter : public Ipopt::TNLP {
+ public:
+  IpoptAdapter(Nlp& nlp, const ProgressCallback& progress)
+      : nlp_(nlp), progress_(progress), start_(Clock::now()) {
+    x_.resize(nlp.n_variables());
+    g_.resize(nlp.n_constraints());
+  }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = nlp_.n_variables();
+    m = nlp_.n_constraints();
+    nnz_jac_g = nlp_.n_jacobian_nonzeros();
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    Eigen::VectorXd xl, xu, gl, gu;
+    nlp_.VariableBounds(xl, xu);
+    nlp_.ConstraintBounds(gl, gu);
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = xl[i];
+      x_u[i] = xu[i];
+    }
+    for (Index i = 0; i < m; ++i) {
+      g_l[i] = gl[i];
+      g_u[i] = gu[i];
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*,
+                          Index, bool init_lambda, Number*) override {
+    if (init_z || init_lambda) return false;
+    if (init_x) {
+      const Eigen::VectorXd x0 = nlp_.InitialGuess();
+      for (Index i = 0; i < n; ++i) x[i] = x0[i];
+    }
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
+    const auto t0 = Clock::now();
+    Load(n, x);
+    obj_value = nlp_.Objective(x_);
+    eval_s_ += Seconds(t0, Clock::now());
+    return std::isfinite(obj_value);
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
+    const auto t0 = Clock::now();
+    Load(n, x);
+    Eigen::Map<Eigen::VectorXd> grad(grad_f, n);
+    nlp_.ObjectiveGradient(x_, grad);
+    eval_s_ += Seconds(t0, Clock::now());
+    return true;
+  }
+
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    const auto t0 = Clock::now();
+    Load(n, x);
+    nlp_.Constraints(x_, g_);
+    bool finite = true;
+    for (Index i = 0; i < m; ++i) {
+      g[i] = g_[i];
+      finite = finite && std::isfinite(g_[i]);
+    }
+    eval_s_ += Seconds(t0, Clock::now());
+    return finite;
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele_jac, Index* i_row,
+                  Index* j_col, Number* values) override {
+    const auto t0 = Clock::now();
+    if (values == nullptr) {
+      const auto& rows = nlp_.pattern_rows();
+      const auto& cols = nlp_.pattern_cols();
+      for (Index k = 0; k < nele_jac; ++k) {
+        i_row[k] = rows[k];
+        j_col[k] = cols[k];
+      }
+    } else {
+      Load(n, x);
+      nlp_.JacobianValues(x_, values);
+    }
+    eval_s_ += Seconds(t0, Clock::now());
+    return true;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number inf_pr,
+                             Number, Number, Number, Number, Number, Number, Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    iterations_ = iter;
+    if (progress_) {
+      IterationInfo info;
+      info.iteration = iter;
+      info.objective = obj_value;
+      info.constraint_violation = inf_pr;
+      info.elapsed_s = Seconds(start_, Clock::now());
+      progress_(info);
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number obj_value,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    final_x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    final_obj_ = obj_value;
+  }
+
+  Eigen::VectorXd final_x_;
+  double final_obj_ = 0;
+  double eval_s_ = 0;
+  int iterations_ = 0;
+
+ private:
+  void Load(Index n, const Number* x) { x_ = Eigen::Map<const Eigen::VectorXd>(x, n); }
+
+  Nlp& nlp_;
+  const ProgressCallback& progress_;
+  Clock::time_point start_;
+  Eigen::VectorXd x_, g_;
+};
+
+std::string StatusName(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Status";
+}
+
+}  // namespace
+
+SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCallback& progress) {
+  if (options.hessian != "limited-memory")
+    throw std::invalid_argument("solver.hessian: only 'limited-memory' is available so far, got '" +
+                                options.hessian + "'");
+  if (options.linear_solver != "mumps")
+    throw std::invalid_argument("solver.linear_solver: only 'mumps' exists in this Ipopt build");
+
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  auto& o = *app->Options();
+  o.SetIntegerValue("print_level", options.print_level);
+  o.SetStringValue("sb", "yes");  // no banner
+  o.SetStringValue("hessian_approximation", "limited-memory");
+  o.SetStringValue("linear_solver", "mumps");
+  o.SetIntegerValue("max_iter", options.max_iter);
+  o.SetNumericValue("max_cpu_time", options.max_cpu_time);
+  o.SetNumericValue("tol", options.tol);
+  o.SetNumericValue("constr_viol_tol", options.constr_viol_tol);
+  o.SetStringValue("jacobian_approximation", "exact");
+  if (app->Initialize() != Ipopt::Solve_Succeeded)
+    throw std::runtime_error("Ipopt failed to initialize");
+
+  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, progress);
+  const auto t0 = Clock::now();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
+  const auto t1 = Clock::now();
+
+  SolverResult r;
+  r.status = StatusName(status);
+  r.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  r.iterations = adapter->iterations_;
+  r.objective = adapter->final_obj_;
+  r.solve_time_s = Seconds(t0, t1);
+  r.eval_time_s = adapter->eval_s_;
+  r.x = adapter->final_x_.size() == nlp.n_variables() ? adapter->final_x_ : nlp.InitialGuess();
+  r.max_violation = nlp.MaxViolation(r.x);
+  return r;
+}
+
+std::string SolverVersion() {
+#ifdef IPOPT_VERSION
+  return IPOPT_VERSION;
+#else
+  return "unknown";
+#endif
+}
+
+}  // namespace towr

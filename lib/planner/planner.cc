@@ -1,0 +1,80 @@
+#include "planner/planner.h"
+
+#include <stdexcept>
+
+#include "formulations/srbd_phase/srbd_phase.h"
+#include "problem/input_error.h"
+#include "version.h"
+
+namespace towr {
+
+namespace {
+constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC §10)
+}
+
+VerifyReport VerifyPlan(const Problem& problem, const Trajectory& trajectory) {
+  auto terrain = MakeTerrain(problem.terrain);
+  return Verify(problem, *terrain, trajectory);
+}
+
+PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
+  PlanResult result;
+  result.problem = input;
+  Problem& p = result.problem;
+  std::unique_ptr<Terrain> terrain;
+  try {
+    terrain = MakeTerrain(p.terrain);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(p.source_file, 0, 0, "terrain", e.what());
+  }
+  ResolveNominal(p, *terrain);
+  const ContactSchedule schedule = ResolveSchedule(p);
+
+  if (p.formulation != Formulation::kSrbdPhase)
+    throw InputError(p.source_file, 0, 0, "formulation",
+                     "'" + FormulationName(p.formulation) +
+                         "' is not implemented yet in this version (only srbd_phase)");
+
+  SrbdPhaseFormulation formulation(p, *terrain, schedule);
+  SolverOptions opt;
+  opt.max_iter = p.solver.max_iter;
+  opt.max_cpu_time = p.solver.max_cpu_time;
+  opt.tol = p.solver.tol;
+  opt.hessian = p.solver.hessian;
+  opt.linear_solver = p.solver.linear_solver;
+  opt.print_level = p.solver.print_level;
+  try {
+    result.solver = SolveNlp(formulation.nlp(), opt, progress);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(p.source_file, 0, 0, "solver", e.what());
+  }
+  result.n_jacobian_nonzeros = formulation.nlp().n_jacobian_nonzeros();
+  result.trajectory = formulation.Sample(result.solver.x, p.output.sample_dt);
+  result.verify = Verify(p, *terrain, formulation.Sample(result.solver.x, kVerifyDt));
+
+  SolveSummary& s = result.summary;
+  s.status = result.solver.status;
+  s.converged = result.solver.converged;
+  s.iterations = result.solver.iterations;
+  s.objective = result.solver.objective;
+  s.solve_time_s = result.solver.solve_time_s;
+  s.n_variables = formulation.nlp().n_variables();
+  s.n_constraints = formulation.nlp().n_constraints();
+  s.max_constraint_violation = result.solver.max_violation;
+  s.formulation = FormulationName(p.formulation);
+  s.robot = p.robot.name;
+  s.terrain = TerrainTypeName(p.terrain.type);
+  s.towr_cli_version = TOWR_CLI_VERSION;
+  s.ipopt_version = SolverVersion();
+  if (s.converged && result.verify.passed) {
+    s.message = "converged; plan passed the independent physics check";
+  } else if (s.converged) {
+    s.message = "converged, but the plan failed the independent physics check";
+  } else {
+    s.message = "did not converge (" + s.status +
+                "): no physically consistent plan was found; results are marked converged: false";
+  }
+  return result;
+}
+
+}  // namespace towr

@@ -1,0 +1,139 @@
+// Jacobians of every srbd_phase constraint x robot x terrain against central differences,
+// including the phase-duration columns, and the fixed sparsity pattern.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "formulations/srbd_phase/srbd_phase.h"
+#include "nlp/jacobian_check.h"
+#include "test_problems.h"
+
+namespace towr {
+namespace {
+
+struct Case {
+  std::string robot;
+  TerrainType terrain;
+  bool timing;
+};
+
+std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
+  return info.param.robot + "_" + TerrainTypeName(info.param.terrain) +
+         (info.param.timing ? "_timing" : "_fixed");
+}
+
+/// A random point near the initial guess, inside the variable bounds.
+Eigen::VectorXd RandomPoint(const Nlp& nlp, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::VectorXd x = nlp.InitialGuess(), lo, hi;
+  nlp.VariableBounds(lo, hi);
+  for (int i = 0; i < x.size(); ++i) {
+    if (lo[i] == hi[i]) continue;
+    x[i] += 0.05 * u(rng) * std::max(1.0, std::abs(x[i]) * 0.1);
+    x[i] = std::clamp(x[i], lo[i] + 1e-3 * (hi[i] - lo[i]), hi[i] - 1e-3 * (hi[i] - lo[i]));
+  }
+  return x;
+}
+
+class SrbdJacobianTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SrbdJacobianTest, MatchesFiniteDifferences) {
+  const Case& c = GetParam();
+  const std::string pattern = c.robot == "monoped" ? "hop" : "walk";
+  Problem p = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2, pattern, 2, c.timing);
+  auto terrain = MakeTerrain(p.terrain);
+  SrbdPhaseFormulation f(p, *terrain, p.gait.phases);
+  for (unsigned seed : {1u, 2u}) {
+    const Eigen::VectorXd x = RandomPoint(f.nlp(), seed);
+    const auto bad = CheckJacobian(f.nlp(), x, 1e-6);
+    for (const auto& m : bad)
+      ADD_FAILURE() << m.constraint << " row " << m.row << " / " << m.variable << " col " << m.col
+                    << ": analytic " << m.analytic << " numeric " << m.numeric << " error "
+                    << m.error;
+  }
+}
+
+TEST_P(SrbdJacobianTest, PatternIdenticalAtTwoPoints) {
+  const Case& c = GetParam();
+  const std::string pattern = c.robot == "monoped" ? "hop" : "walk";
+  Problem p = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2, pattern, 2, c.timing);
+  auto terrain = MakeTerrain(p.terrain);
+  SrbdPhaseFormulation f(p, *terrain, p.gait.phases);
+  for (unsigned seed : {3u, 4u}) {
+    const Eigen::VectorXd x = RandomPoint(f.nlp(), seed);
+    JacobianWriter w(JacobianWriter::Mode::kStructure);
+    for (size_t i = 0; i < f.nlp().constraints().size(); ++i) {
+      w.set_row_offset(f.nlp().constraint_offset(static_cast<int>(i)));
+      f.nlp().constraints()[i]->Jacobian(x, w);
+    }
+    EXPECT_EQ(w.rows(), f.nlp().pattern_rows());
+    EXPECT_EQ(w.cols(), f.nlp().pattern_cols());
+  }
+}
+
+TEST_P(SrbdJacobianTest, EveryRowIsWritten) {
+  const Case& c = GetParam();
+  const std::string pattern = c.robot == "monoped" ? "hop" : "walk";
+  Problem p = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2, pattern, 2, c.timing);
+  auto terrain = MakeTerrain(p.terrain);
+  SrbdPhaseFormulation f(p, *terrain, p.gait.phases);
+  Eigen::VectorXd g = Eigen::VectorXd::Constant(f.nlp().n_constraints(), NAN);
+  f.nlp().Constraints(RandomPoint(f.nlp(), 5), g);
+  for (int i = 0; i < g.size(); ++i) EXPECT_TRUE(std::isfinite(g[i])) << "row " << i;
+  Eigen::VectorXd lo, hi;
+  f.nlp().ConstraintBounds(lo, hi);
+  for (int i = 0; i < lo.size(); ++i) EXPECT_LE(lo[i], hi[i]) << "row " << i;
+}
+
+std::vector<Case> AllCases() {
+  std::vector<Case> cases;
+  for (const std::string robot : {"monoped", "biped", "hyq"})
+    for (TerrainType t : {TerrainType::kFlat, TerrainType::kBlock, TerrainType::kStairs,
+                          TerrainType::kGap, TerrainType::kSlope, TerrainType::kChimney,
+                          TerrainType::kChimneyLR})
+      for (bool timing : {false, true}) cases.push_back({robot, t, timing});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllConstraints, SrbdJacobianTest, ::testing::ValuesIn(AllCases()),
+                         CaseName);
+
+/// The checker itself must catch a wrong Jacobian.
+class WrongConstraint : public ConstraintSet {
+ public:
+  WrongConstraint() : ConstraintSet("wrong", 1) {}
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    lo.setZero();
+    hi.setZero();
+  }
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    g[0] = x[0] * x[0] + 3 * x[1];
+  }
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    jac.Add(0, 0, x[0]);  // wrong: should be 2 x0
+    jac.Add(0, 1, 3.0);
+  }
+};
+
+TEST(JacobianChecker, CatchesAWrongJacobian) {
+  Nlp nlp;
+  VariableSet v;
+  v.name = "v";
+  v.initial = Eigen::Vector2d(1.5, -0.5);
+  v.lower = Eigen::Vector2d::Constant(-10);
+  v.upper = Eigen::Vector2d::Constant(10);
+  nlp.AddVariables(v);
+  nlp.AddConstraint(std::make_unique<WrongConstraint>());
+  nlp.Finalize();
+  const auto bad = CheckJacobian(nlp, nlp.InitialGuess());
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_EQ(bad[0].constraint, "wrong");
+  EXPECT_EQ(bad[0].variable, "v");
+  EXPECT_EQ(bad[0].col, 0);
+  EXPECT_NEAR(bad[0].analytic, 1.5, 1e-12);
+  EXPECT_NEAR(bad[0].numeric, 3.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace towr
