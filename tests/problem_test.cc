@@ -369,6 +369,10 @@ TEST(Overrides, ListElements) {
        "goal.base.pos=[1, 0, nominal]"});
   EXPECT_EQ(p.gait.phases[0].durations, (std::vector<double>{0.5, 0.1, 0.4}));
   EXPECT_TRUE(p.goal.base.z_nominal);
+  // Appending, also to an absent list.
+  EXPECT_EQ(Load("goal: {free: [z]}\n", {"goal.free[1]=yaw"}).goal.free,
+            (std::vector<std::string>{"z", "yaw"}));
+  EXPECT_EQ(Load("goal: {}\n", {"goal.free[0]=x"}).goal.free, std::vector<std::string>{"x"});
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -763,6 +767,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "bad.yaml", 3, 29, "", "invalid YAML"},
         BadCase{"malformed_indent", "gait:\n  pattern: walk\n optimize_timing: true\n", {},
                 "bad.yaml", 3, 2, "", "invalid YAML"},
+        BadCase{"stray_comma", "# yaml-cpp 0.7 loops on this\n,robot: anymal\n", {}, "bad.yaml",
+                2, 1, "", "invalid YAML: unexpected ','"},
+        BadCase{"two_documents", "robot: anymal\n---\nrobot: hyq\n", {}, "bad.yaml", 2, 1, "",
+                "expected one YAML document"},
         BadCase{"not_a_mapping", "- robot\n- anymal\n", {}, "bad.yaml", 1, 1, "",
                 "expected a mapping of problem keys"},
         // --set overrides: file "--set", line = override number, column in "key=value".

@@ -2,6 +2,7 @@
 // The only file of the project that includes yaml-cpp.
 #include "problem/problem_loader.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -361,22 +362,55 @@ std::string ReadExistingFile(const At& at, const std::string& what) {
   return fs::absolute(resolved, ec).lexically_normal().string();
 }
 
+/// Records where each document starts (the parser's events are otherwise ignored).
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { last = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+  YAML::Mark last = YAML::Mark::null_mark();
+};
+
 /// Parses one YAML document; syntax errors become InputError with the parser's position.
 YAML::Node ParseYaml(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> docs;
+  const auto where = [&](const YAML::Mark& m, const std::string& message) {
+    const bool known = !m.is_null();
+    return InputError(file, known ? m.line + 1 : 0, known ? m.column + 1 : 0, "", message);
+  };
   try {
-    docs = YAML::LoadAll(text);
+    // Count documents first. yaml-cpp 0.7 never gets past a stray flow indicator at the start
+    // of a document (",a: 1" is an endless stream of empty documents; YAML::LoadAll runs out
+    // of memory), so a second document that starts where the first did is that syntax error.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (!parser.HandleNextDocument(starts)) return YAML::Node();  // empty or comments only
+    const YAML::Mark first = starts.last;
+    if (parser.HandleNextDocument(starts)) {
+      const YAML::Mark second = starts.last;
+      if (second.pos == first.pos) {
+        const std::string token =
+            second.pos >= 0 && second.pos < static_cast<int>(text.size())
+                ? std::string(1, text[second.pos])
+                : std::string("?");
+        throw where(second, "invalid YAML: unexpected '" + token + "'");
+      }
+      throw where(second, "expected one YAML document, found a second one here");
+    }
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    const bool known = !e.mark.is_null();
-    throw InputError(file, known ? e.mark.line + 1 : 0, known ? e.mark.column + 1 : 0, "",
-                     "invalid YAML: " + e.msg);
+    throw where(e.mark, "invalid YAML: " + e.msg);
   }
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw InputError(file, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1, "",
-                     "expected one YAML document, found " + std::to_string(docs.size()));
-  }
-  return docs.empty() ? YAML::Node() : docs[0];
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1370,7 +1404,8 @@ void ApplyOverride(YAML::Node& root, Source& src, const std::string& text, int i
       if (expandable && (!present || child.IsNull() || child.IsScalar())) {
         child = Expand(src, step, child, key_mark, present && !child.IsNull());
       } else if (!present || child.IsNull()) {
-        child = YAML::Node(YAML::NodeType::Map);
+        child = YAML::Node(steps[i + 1].index >= 0 ? YAML::NodeType::Sequence
+                                                   : YAML::NodeType::Map);
       } else if (!child.IsMap() && !(child.IsSequence() && steps[i + 1].index >= 0)) {
         throw InputError("--set", line, steps[i + 1].column, steps[i + 1].path,
                          "cannot set '" + steps[i + 1].path + "': '" + step.path +
@@ -1393,7 +1428,10 @@ void ApplyOverride(YAML::Node& root, Source& src, const std::string& text, int i
         child = value;
         break;
       }
-      if (child.IsNull()) child = YAML::Node(YAML::NodeType::Map);
+      if (child.IsNull()) {
+        child = YAML::Node(steps[i + 1].index >= 0 ? YAML::NodeType::Sequence
+                                                   : YAML::NodeType::Map);
+      }
     }
     current.reset(child);
   }
