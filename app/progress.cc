@@ -1,0 +1,49 @@
+#include "progress.h"
+
+#include <unistd.h>
+
+namespace towr::app {
+
+namespace {
+constexpr auto kRedrawInterval = std::chrono::milliseconds(100);  // compact line: <= 10 Hz
+}
+
+ProgressPrinter::ProgressPrinter(Mode mode, std::FILE* out) : mode_(mode), out_(out) {
+  if (mode_ == Mode::kCompact && !isatty(fileno(out_))) mode_ = Mode::kQuiet;
+}
+
+void ProgressPrinter::operator()(const IterationInfo& info) {
+  switch (mode_) {
+    case Mode::kQuiet:
+      return;
+    case Mode::kVerbose:
+      if (!header_shown_) {
+        std::fprintf(out_, "%6s %15s %12s %10s\n", "iter", "objective", "violation", "elapsed");
+        header_shown_ = true;
+      }
+      std::fprintf(out_, "%6d %15.8e %12.3e %9.2fs\n", info.iteration, info.objective,
+                   info.constraint_violation, info.elapsed_s);
+      std::fflush(out_);
+      return;
+    case Mode::kCompact: {
+      const auto now = std::chrono::steady_clock::now();
+      if (line_shown_ && now - last_draw_ < kRedrawInterval) return;
+      last_draw_ = now;
+      std::fprintf(out_, "\r\033[Ksolving: iteration %d, constraint violation %.2e, %.1f s",
+                   info.iteration, info.constraint_violation, info.elapsed_s);
+      std::fflush(out_);
+      line_shown_ = true;
+      return;
+    }
+  }
+}
+
+void ProgressPrinter::Finish() {
+  if (line_shown_) {
+    std::fprintf(out_, "\r\033[K");
+    std::fflush(out_);
+    line_shown_ = false;
+  }
+}
+
+}  // namespace towr::app
