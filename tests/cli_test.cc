@@ -1,0 +1,198 @@
+// The towr-cli executable: exit codes, messages and the commands that need no solve
+// (--version, --help, list, validate, verify of bad directories, unknown commands).
+// Runs the built binary (TOWR_CLI_PATH) through the shell; nothing here solves a problem.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#ifndef TOWR_CLI_PATH
+#error "TOWR_CLI_PATH must point at the towr-cli binary (set by tests/CMakeLists.txt)"
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("towr_cli_test_" + std::to_string(getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs `towr-cli <args>` (args are passed through the shell as written).
+  CliRun Run(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt";
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string cmd = "'" + std::string(TOWR_CLI_PATH) + "' " + args + " >'" +
+                            out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    CliRun run;
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.out = ReadAll(out);
+    run.err = ReadAll(err);
+    return run;
+  }
+
+  fs::path dir_;
+};
+
+#define EXPECT_CONTAINS(haystack, needle) \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "in: " << (haystack)
+
+TEST_F(CliTest, VersionNamesProgramAndIpopt) {
+  const CliRun r = Run("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("towr-cli ", 0), 0u) << r.out;
+  EXPECT_CONTAINS(r.out, "(Ipopt ");
+}
+
+TEST_F(CliTest, HelpListsEverySubcommand) {
+  const CliRun r = Run("--help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* cmd : {"solve", "batch", "render", "verify", "compare", "validate", "list"}) {
+    EXPECT_CONTAINS(r.out, cmd);
+  }
+}
+
+TEST_F(CliTest, SubcommandHelpExitsZero) {
+  const CliRun r = Run("solve --help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_CONTAINS(r.out, "--set");
+  EXPECT_CONTAINS(r.out, "--no-render");
+}
+
+TEST_F(CliTest, NoCommandExits2) {
+  const CliRun r = Run("");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.err, "no command");
+}
+
+TEST_F(CliTest, UnknownSubcommandExits2AndNamesIt) {
+  const CliRun r = Run("frobnicate x.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.err, "unknown command 'frobnicate'");
+}
+
+TEST_F(CliTest, ParseErrorsExit2) {
+  EXPECT_EQ(Run("solve").exit_code, 2);                       // PROBLEM missing
+  EXPECT_EQ(Run("solve p.yaml -q -v").exit_code, 2);          // exclusive flags
+  EXPECT_EQ(Run("solve p.yaml --render --no-render").exit_code, 2);
+  EXPECT_EQ(Run("validate a.yaml b.yaml").exit_code, 2);      // extra argument
+  EXPECT_EQ(Run("list robots --bogus").exit_code, 2);
+}
+
+TEST_F(CliTest, ListRobotsShowsPresetsWithFeet) {
+  const CliRun r = Run("list robots");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_CONTAINS(r.out, "anymal");
+  EXPECT_CONTAINS(r.out, "monoped");
+  EXPECT_CONTAINS(r.out, "4 feet");
+}
+
+TEST_F(CliTest, ListTablesAreCaseInsensitive) {
+  const CliRun terrains = Run("list TERRAINS");
+  EXPECT_EQ(terrains.exit_code, 0) << terrains.err;
+  EXPECT_CONTAINS(terrains.out, "gap");
+  const CliRun gaits = Run("list gaits");
+  EXPECT_EQ(gaits.exit_code, 0) << gaits.err;
+  EXPECT_CONTAINS(gaits.out, "trot");
+  const CliRun formulations = Run("list formulations");
+  EXPECT_EQ(formulations.exit_code, 0) << formulations.err;
+  EXPECT_CONTAINS(formulations.out, "srbd_phase");
+}
+
+TEST_F(CliTest, ListUnknownTableExits2) { EXPECT_EQ(Run("list pets").exit_code, 2); }
+
+TEST_F(CliTest, ValidateGoodProblemPrintsSummary) {
+  WriteText(dir_ / "ok.yaml", "name: cli_ok\nrobot: anymal\nterrain: flat\nduration: 2.0\n");
+  const CliRun r = Run("validate '" + (dir_ / "ok.yaml").string() + "' --set duration=3");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_CONTAINS(r.out, "ok: cli_ok (srbd_phase, robot anymal with 4 feet, terrain flat, T = 3 s)");
+}
+
+TEST_F(CliTest, ValidateUnknownKeyExits2WithLocation) {
+  const fs::path file = dir_ / "bad.yaml";
+  WriteText(file, "robot: anymal\nduraton: 3.0\n");
+  const CliRun r = Run("validate '" + file.string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.err, "error: " + file.string() + ":2:1:");
+  EXPECT_CONTAINS(r.err, "did you mean 'duration'");
+}
+
+TEST_F(CliTest, ValidateBadOverrideExits2WithLocation) {
+  WriteText(dir_ / "ok.yaml", "robot: anymal\n");
+  const CliRun r = Run("validate '" + (dir_ / "ok.yaml").string() + "' --set duration=-1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.err, "--set:1:");
+}
+
+TEST_F(CliTest, ValidateMissingFileExits2) {
+  const CliRun r = Run("validate '" + (dir_ / "nope.yaml").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.err, "nope.yaml");
+}
+
+TEST_F(CliTest, SolveBadProblemExits2AndWritesNothing) {
+  WriteText(dir_ / "bad.yaml", "robot: anymal\nduraton: 3.0\n");
+  const fs::path out = dir_ / "result";
+  const CliRun r = Run("solve '" + (dir_ / "bad.yaml").string() + "' -q -o '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(CliTest, VerifyMissingDirectoryExits2) {
+  const CliRun r = Run("verify '" + (dir_ / "no_such_result").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_CONTAINS(r.err, "no_such_result");
+}
+
+TEST_F(CliTest, VerifyMissingOrMalformedFilesExit2) {
+  const fs::path result = dir_ / "result";
+  fs::create_directories(result);
+  WriteText(result / "problem.yaml", "robot: monoped\nterrain: flat\n");
+  const CliRun missing = Run("verify '" + result.string() + "'");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_CONTAINS(missing.err, "trajectory.csv");
+
+  WriteText(result / "trajectory.csv", "t,base_x\n0,not_a_number\n");
+  const CliRun malformed = Run("verify '" + result.string() + "'");
+  EXPECT_EQ(malformed.exit_code, 2);
+  EXPECT_CONTAINS(malformed.err, "trajectory.csv");
+}
+
+TEST_F(CliTest, UnavailableCommandsExit2WithMessage) {
+  for (const char* cmd : {"batch a.yaml -j 2", "render results/x --video", "compare a b"}) {
+    const CliRun r = Run(cmd);
+    EXPECT_EQ(r.exit_code, 2) << cmd;
+    EXPECT_CONTAINS(r.err, "not available in this version yet");
+  }
+}
+
+}  // namespace
