@@ -87,10 +87,10 @@ Command AddSolveCommand(CLI::App& parent) {
                   "Override a YAML key, e.g. --set goal.base.pos=[2,0,0] (repeatable)")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
-  CLI::Option* render = sub->add_flag("--render", opt->render, "Render frames and video");
+  CLI::Option* render = sub->add_flag("--render", opt->render, "Render frames and video (not available in this version)");
   CLI::Option* no_render = sub->add_flag("--no-render", opt->no_render, "Do not render");
   render->excludes(no_render);
-  CLI::Option* quiet = sub->add_flag("-q,--quiet", opt->quiet, "No progress and no report");
+  CLI::Option* quiet = sub->add_flag("-q,--quiet", opt->quiet, "No progress and no report (a failure is still reported on stderr)");
   CLI::Option* verbose =
       sub->add_flag("-v,--verbose", opt->verbose,
                     "One line per solver iteration and the full verification report");
