@@ -154,9 +154,9 @@ TEST(TerrainHeights, Chimney) {
   EXPECT_DOUBLE_EQ(t->Height(0.9, 1.0), 0.0);       // before the chimney
   EXPECT_NEAR(t->Height(1.5, 1.0), 1.5, 1e-12);     // 3 (1.0 - 0.5)
   EXPECT_NEAR(t->Height(2.4, 0.7), 0.6, 1e-12);
-  EXPECT_DOUBLE_EQ(t->Height(1.5, 0.5), 0.0);       // foot of the wall
-  EXPECT_DOUBLE_EQ(t->Height(1.5, 0.0), 0.0);       // floor (no wall on the right)
-  EXPECT_DOUBLE_EQ(t->Height(1.5, -1.0), 0.0);
+  EXPECT_DOUBLE_EQ(t->Height(1.5, 0.5), 0.0);       // the plane crosses 0 at y_start
+  EXPECT_NEAR(t->Height(1.5, 0.0), -1.5, 1e-12);    // a pit below the robot's path (TOWR)
+  EXPECT_NEAR(t->Height(1.5, -1.0), -4.5, 1e-12);
   EXPECT_DOUBLE_EQ(t->Height(2.6, 1.0), 0.0);       // after the chimney
   EXPECT_NEAR(t->Gradient(1.5, 1.0).y(), 3.0, 1e-12);
 }
@@ -165,10 +165,10 @@ TEST(TerrainHeights, ChimneyLR) {
   auto t = MakeDefault(TerrainType::kChimneyLR);
   EXPECT_DOUBLE_EQ(t->Height(0.4, 1.0), 0.0);
   EXPECT_NEAR(t->Height(1.0, 1.0), 1.0, 1e-12);     // left wall 2 (y - 0.5)
-  EXPECT_DOUBLE_EQ(t->Height(1.0, -1.0), 0.0);      // no right wall yet
+  EXPECT_NEAR(t->Height(1.0, 0.0), -1.0, 1e-12);    // the left plane continues below 0
   EXPECT_NEAR(t->Height(2.0, -1.0), 1.0, 1e-12);    // right wall -2 (y + 0.5)
-  EXPECT_DOUBLE_EQ(t->Height(2.0, 1.0), 0.0);       // no left wall any more
-  EXPECT_DOUBLE_EQ(t->Height(2.0, 0.0), 0.0);
+  EXPECT_NEAR(t->Height(2.0, 1.0), -3.0, 1e-12);
+  EXPECT_NEAR(t->Height(2.0, 0.0), -1.0, 1e-12);
   EXPECT_DOUBLE_EQ(t->Height(2.6, -1.0), 0.0);
   EXPECT_NEAR(t->Gradient(2.0, -1.0).y(), -2.0, 1e-12);
 }
@@ -253,11 +253,9 @@ Kinks KinksOf(const TerrainConfig& c) {
       break;
     case TerrainType::kChimney:
       k.x = {c.start, c.start + c.length};
-      k.y = {c.y_start};
       break;
     case TerrainType::kChimneyLR:
       k.x = {c.start, c.start + c.length, c.start + 2 * c.length};
-      k.y = {c.y_start, -c.y_start};
       break;
   }
   return k;

@@ -197,7 +197,8 @@ std::vector<int> PhaseSpline::PossibleNodes(double t) const {
 
 void PhaseSpline::EmitRow(JacobianWriter& jac, int row, const Eval& e,
                           const std::vector<int>& pattern, const Eigen::Vector3d* w0,
-                          const Eigen::Vector3d* w1, const Eigen::Vector3d* w2) const {
+                          const Eigen::Vector3d* w1, const Eigen::Vector3d* w2,
+                          unsigned dims) const {
   const Segment& seg = segments_[e.segment];
   const Eigen::Vector3d* w[3] = {w0, w1, w2};
   for (int n : pattern) {
@@ -218,9 +219,11 @@ void PhaseSpline::EmitRow(JacobianWriter& jac, int row, const Eval& e,
     }
     const Node& node = nodes_[n];
     if (node.pos_var >= 0)
-      for (int d = 0; d < 3; ++d) jac.Add(row, node.pos_var + d, cp[d]);
+      for (int d = 0; d < 3; ++d)
+        if (dims & (1u << d)) jac.Add(row, node.pos_var + d, cp[d]);
     if (node.vel_var >= 0)
-      for (int d = 0; d < 3; ++d) jac.Add(row, node.vel_var + d, cv[d]);
+      for (int d = 0; d < 3; ++d)
+        if (dims & (1u << d)) jac.Add(row, node.vel_var + d, cv[d]);
   }
   for (int m = 0; m < num_duration_vars(); ++m) {
     double v = 0;

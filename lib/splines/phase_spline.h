@@ -84,9 +84,11 @@ class PhaseSpline {
 
   /// Emits one Jacobian row: d/dx of sum_k w[k] . value_k(t), for all nodes in `pattern`
   /// (from PossibleNodes) and all duration variables; a null w[k] is skipped.
+  /// `dims` is a bit mask of the dimensions whose weights may be non-zero (structure):
+  /// entries of the other dimensions are not emitted.
   void EmitRow(JacobianWriter& jac, int row, const Eval& eval, const std::vector<int>& pattern,
-               const Eigen::Vector3d* w0, const Eigen::Vector3d* w1,
-               const Eigen::Vector3d* w2) const;
+               const Eigen::Vector3d* w0, const Eigen::Vector3d* w1, const Eigen::Vector3d* w2,
+               unsigned dims = 7u) const;
 
  private:
   std::vector<Phase> phases_;

@@ -115,13 +115,13 @@ ChimneyTerrain::ChimneyTerrain(double start, double length, double y_start, doub
     : Terrain(friction), start_(start), length_(length), y_start_(y_start), slope_(slope) {}
 
 double ChimneyTerrain::Height(double x, double y) const {
-  if (InRange(x, start_, start_ + length_) && y >= y_start_) return slope_ * (y - y_start_);
+  if (InRange(x, start_, start_ + length_)) return slope_ * (y - y_start_);
   return 0.0;
 }
 
-Eigen::Vector2d ChimneyTerrain::Gradient(double x, double y) const {
+Eigen::Vector2d ChimneyTerrain::Gradient(double x, double) const {
   Eigen::Vector2d g = Eigen::Vector2d::Zero();
-  if (InRange(x, start_, start_ + length_) && y >= y_start_) g.y() = slope_;
+  if (InRange(x, start_, start_ + length_)) g.y() = slope_;
   return g;
 }
 
@@ -133,17 +133,17 @@ ChimneyLRTerrain::ChimneyLRTerrain(double start, double length, double y_start, 
     : Terrain(friction), start_(start), length_(length), y_start_(y_start), slope_(slope) {}
 
 double ChimneyLRTerrain::Height(double x, double y) const {
-  if (InRange(x, start_, start_ + length_) && y >= y_start_) return slope_ * (y - y_start_);
-  if (InRange(x, start_ + length_, start_ + 2.0 * length_) && y <= -y_start_) {
+  if (InRange(x, start_, start_ + length_)) return slope_ * (y - y_start_);
+  if (InRange(x, start_ + length_, start_ + 2.0 * length_)) {
     return -slope_ * (y + y_start_);
   }
   return 0.0;
 }
 
-Eigen::Vector2d ChimneyLRTerrain::Gradient(double x, double y) const {
+Eigen::Vector2d ChimneyLRTerrain::Gradient(double x, double) const {
   Eigen::Vector2d g = Eigen::Vector2d::Zero();
-  if (InRange(x, start_, start_ + length_) && y >= y_start_) g.y() = slope_;
-  if (InRange(x, start_ + length_, start_ + 2.0 * length_) && y <= -y_start_) g.y() = -slope_;
+  if (InRange(x, start_, start_ + length_)) g.y() = slope_;
+  if (InRange(x, start_ + length_, start_ + 2.0 * length_)) g.y() = -slope_;
   return g;
 }
 

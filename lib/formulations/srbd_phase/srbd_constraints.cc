@@ -16,8 +16,11 @@ using Mat3 = Eigen::Matrix3d;
 // ---------------------------------------------------------------------------------------
 class DynamicsConstraint : public ConstraintSet {
  public:
-  DynamicsConstraint(const SrbdModel& m, std::vector<double> times)
-      : ConstraintSet("dynamics", 6 * static_cast<int>(times.size())), m_(m), times_(times) {
+  DynamicsConstraint(const SrbdModel& m, std::vector<double> times, double band_lin,
+                     double band_ang)
+      : ConstraintSet(band_lin > 0 || band_ang > 0 ? "dynamics_between" : "dynamics",
+                      6 * static_cast<int>(times.size())),
+        m_(m), times_(times), band_lin_(band_lin), band_ang_(band_ang) {
     for (double t : times_) {
       pat_lin_.push_back(m_.base_lin.PossibleNodes(t));
       pat_ang_.push_back(m_.base_ang.PossibleNodes(t));
@@ -32,8 +35,11 @@ class DynamicsConstraint : public ConstraintSet {
   }
 
   void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
-    lo.setZero();
-    hi.setZero();
+    for (size_t k = 0; k < times_.size(); ++k) {
+      hi.segment<3>(6 * k).setConstant(band_lin_);
+      hi.segment<3>(6 * k + 3).setConstant(band_ang_);
+    }
+    lo = -hi;
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
@@ -55,9 +61,11 @@ class DynamicsConstraint : public ConstraintSet {
         const int row = 6 * k + r;
         const Vec3 unit = Vec3::Unit(r);
         const Vec3 wf = -inv_m * unit;
-        m_.base_lin.EmitRow(jac, row, d.lin, pat_lin_[k], nullptr, nullptr, &unit);
+        const unsigned only_r = 1u << r;
+        m_.base_lin.EmitRow(jac, row, d.lin, pat_lin_[k], nullptr, nullptr, &unit, only_r);
         for (int i = 0; i < nf; ++i)
-          m_.force[i].EmitRow(jac, row, d.frc[i], pat_force_[k][i], &wf, nullptr, nullptr);
+          m_.force[i].EmitRow(jac, row, d.frc[i], pat_force_[k][i], &wf, nullptr, nullptr,
+                              only_r);
       }
       for (int r = 0; r < 3; ++r) {
         const int row = 6 * k + 3 + r;
@@ -70,8 +78,12 @@ class DynamicsConstraint : public ConstraintSet {
         for (int i = 0; i < nf; ++i) {
           const Vec3 w_p = d.J_p[i].row(r).transpose();
           const Vec3 w_f = d.J_f[i].row(r).transpose();
-          m_.motion[i].EmitRow(jac, row, d.mot[i], pat_motion_[k][i], &w_p, nullptr, nullptr);
-          m_.force[i].EmitRow(jac, row, d.frc[i], pat_force_[k][i], &w_f, nullptr, nullptr);
+          // Rows of skew matrices are zero on the diagonal.
+          const unsigned not_r = 7u & ~(1u << r);
+          m_.motion[i].EmitRow(jac, row, d.mot[i], pat_motion_[k][i], &w_p, nullptr, nullptr,
+                               not_r);
+          m_.force[i].EmitRow(jac, row, d.frc[i], pat_force_[k][i], &w_f, nullptr, nullptr,
+                              not_r);
         }
       }
     }
@@ -149,6 +161,7 @@ class DynamicsConstraint : public ConstraintSet {
 
   const SrbdModel& m_;
   std::vector<double> times_;
+  double band_lin_, band_ang_;
   std::vector<std::vector<int>> pat_lin_, pat_ang_;
   std::vector<std::vector<std::vector<int>>> pat_motion_, pat_force_;
 };
@@ -661,8 +674,9 @@ class TotalDurationConstraint : public ConstraintSet {
 }  // namespace
 
 std::unique_ptr<ConstraintSet> MakeDynamicsConstraint(const SrbdModel& m,
-                                                      const std::vector<double>& times) {
-  return std::make_unique<DynamicsConstraint>(m, times);
+                                                      const std::vector<double>& times,
+                                                      double band_lin, double band_ang) {
+  return std::make_unique<DynamicsConstraint>(m, times, band_lin, band_ang);
 }
 std::unique_ptr<ConstraintSet> MakeBaseAccelerationContinuity(const SrbdModel& m) {
   return std::make_unique<BaseAccelerationContinuity>(m);

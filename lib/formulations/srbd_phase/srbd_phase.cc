@@ -36,15 +36,44 @@ Vec3 BaseRpyGuess(const Problem& p, double t) {
   return (1 - s) * p.initial.base.rpy + s * p.goal.base.rpy;
 }
 
+/// Initial foothold guess for `foot` at time t: the point of the foot's range-of-motion box
+/// (around the nominal position under the guessed base) whose terrain height is closest to
+/// the nominal foot height, on locally even ground (no edges, gentle slope), preferring the
+/// nominal position. Keeps the first guess out of gaps and off step edges.
 Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double t) {
   const Vec3 r = BasePosGuess(p, terrain, t);
   const double yaw = BaseRpyGuess(p, t).z();
-  const Eigen::Vector2d nom = p.robot.feet[foot].nominal_B.head<2>();
-  Vec3 f;
-  f.x() = r.x() + std::cos(yaw) * nom.x() - std::sin(yaw) * nom.y();
-  f.y() = r.y() + std::sin(yaw) * nom.x() + std::cos(yaw) * nom.y();
-  f.z() = terrain.Height(f.x(), f.y());
-  return f;
+  const FootModel& fm = p.robot.feet[foot];
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const double z_des = r.z() + fm.nominal_B.z();
+  constexpr int kNx = 9, kNy = 5;
+  constexpr double kProbe = 0.03;  // [m] neighbourhood that must be even
+  Vec3 best = Vec3::Zero();
+  double best_score = std::numeric_limits<double>::infinity();
+  for (int ix = 0; ix < kNx; ++ix) {
+    for (int iy = 0; iy < kNy; ++iy) {
+      const double ox = (2.0 * ix / (kNx - 1) - 1) * 0.8 * fm.range_of_motion.x();
+      const double oy = (2.0 * iy / (kNy - 1) - 1) * 0.8 * fm.range_of_motion.y();
+      const double bx = fm.nominal_B.x() + ox, by = fm.nominal_B.y() + oy;
+      const double x = r.x() + c * bx - s * by, y = r.y() + s * bx + c * by;
+      const double h = terrain.Height(x, y);
+      double rough = 0;
+      for (int k = 0; k < 4; ++k) {
+        const double dx = (k == 0 ? kProbe : k == 1 ? -kProbe : 0);
+        const double dy = (k == 2 ? kProbe : k == 3 ? -kProbe : 0);
+        rough = std::max(rough, std::abs(terrain.Height(x + dx, y + dy) - h));
+      }
+      const double slope = terrain.Gradient(x, y).norm();
+      const double score = std::abs(h - z_des) + 2.0 * rough + 0.05 * slope +
+                           0.02 * (std::abs(ox) / fm.range_of_motion.x() +
+                                   std::abs(oy) / fm.range_of_motion.y());
+      if (score < best_score) {
+        best_score = score;
+        best = Vec3(x, y, h);
+      }
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -271,7 +300,20 @@ void SrbdPhaseFormulation::AddVariables() {
 void SrbdPhaseFormulation::AddConstraints() {
   const SrbdModel& m = *model_;
   const Discretization& disc = problem_.discretization;
-  nlp_.AddConstraint(MakeDynamicsConstraint(m, Grid(m.horizon, disc.dt_dynamics)));
+  const std::vector<double> exact = Grid(m.horizon, disc.dt_dynamics);
+  nlp_.AddConstraint(MakeDynamicsConstraint(m, exact));
+  // Between the exact instants the residual is bounded (not zeroed, which would
+  // over-constrain the cubic base): |g_lin| <= kBandLin, and |g_ang| small enough that the
+  // angular acceleration error |I_W^-1 g_ang| <= kBandAng for the smallest inertia.
+  constexpr double kBandLin = 1.0;  // [m/s^2]
+  constexpr double kBandAng = 1.5;  // [rad/s^2]
+  std::vector<double> mid;
+  for (size_t k = 0; k + 1 < exact.size(); ++k) mid.push_back(0.5 * (exact[k] + exact[k + 1]));
+  const double i_min = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m.robot.inertia_B)
+                           .eigenvalues()
+                           .minCoeff();
+  if (!mid.empty())
+    nlp_.AddConstraint(MakeDynamicsConstraint(m, mid, kBandLin, kBandAng * i_min / std::sqrt(3.0)));
   if (m.base_lin.segments().size() > 1) nlp_.AddConstraint(MakeBaseAccelerationContinuity(m));
   nlp_.AddConstraint(MakeRangeOfMotionConstraint(m, Grid(m.horizon, disc.dt_range_of_motion)));
   nlp_.AddConstraint(MakeTerrainConstraint(m));
