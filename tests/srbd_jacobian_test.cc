@@ -36,6 +36,10 @@ Eigen::VectorXd RandomPoint(const Nlp& nlp, unsigned seed) {
   return x;
 }
 
+/// Every optional constraint set on, so all of them are checked.
+const SrbdPhaseFormulation::Options kAllConstraints{/*swing_clearance=*/true,
+                                                    /*swing_shape=*/true};
+
 class SrbdJacobianTest : public ::testing::TestWithParam<Case> {};
 
 TEST_P(SrbdJacobianTest, MatchesFiniteDifferences) {
@@ -43,7 +47,7 @@ TEST_P(SrbdJacobianTest, MatchesFiniteDifferences) {
   const std::string pattern = c.robot == "monoped" ? "hop" : "walk";
   Problem p = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2, pattern, 2, c.timing);
   auto terrain = MakeTerrain(p.terrain);
-  SrbdPhaseFormulation f(p, *terrain, p.gait.phases);
+  SrbdPhaseFormulation f(p, *terrain, p.gait.phases, {});
   for (unsigned seed : {1u, 2u}) {
     const Eigen::VectorXd x = RandomPoint(f.nlp(), seed);
     const auto bad = CheckJacobian(f.nlp(), x, 1e-6);
@@ -59,7 +63,7 @@ TEST_P(SrbdJacobianTest, PatternIdenticalAtTwoPoints) {
   const std::string pattern = c.robot == "monoped" ? "hop" : "walk";
   Problem p = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2, pattern, 2, c.timing);
   auto terrain = MakeTerrain(p.terrain);
-  SrbdPhaseFormulation f(p, *terrain, p.gait.phases);
+  SrbdPhaseFormulation f(p, *terrain, p.gait.phases, {});
   for (unsigned seed : {3u, 4u}) {
     const Eigen::VectorXd x = RandomPoint(f.nlp(), seed);
     JacobianWriter w(JacobianWriter::Mode::kStructure);
@@ -77,7 +81,7 @@ TEST_P(SrbdJacobianTest, EveryRowIsWritten) {
   const std::string pattern = c.robot == "monoped" ? "hop" : "walk";
   Problem p = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2, pattern, 2, c.timing);
   auto terrain = MakeTerrain(p.terrain);
-  SrbdPhaseFormulation f(p, *terrain, p.gait.phases);
+  SrbdPhaseFormulation f(p, *terrain, p.gait.phases, {});
   Eigen::VectorXd g = Eigen::VectorXd::Constant(f.nlp().n_constraints(), NAN);
   f.nlp().Constraints(RandomPoint(f.nlp(), 5), g);
   for (int i = 0; i < g.size(); ++i) EXPECT_TRUE(std::isfinite(g[i])) << "row " << i;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace towr {
 namespace {
@@ -51,7 +52,11 @@ std::vector<JacobianMismatch> CheckJacobian(const Nlp& nlp, const Eigen::VectorX
     xp[j] = x[j];
     for (int i = 0; i < nlp.n_constraints(); ++i) {
       const double num = (gp[i] - gm[i]) / (2 * h);
-      const double err = Error(J(i, j), num);
+      // Rounding noise of the difference quotient itself: a few ulps of |g| over 2h.
+      const double noise = 8 * std::numeric_limits<double>::epsilon() *
+                           std::max(std::abs(gp[i]), std::abs(gm[i])) / (2 * h);
+      const double err = Error(J(i, j), num) -
+                         noise / std::max({1.0, std::abs(J(i, j)), std::abs(num)});
       if (err > tol) {
         JacobianMismatch m;
         m.analytic = J(i, j);

@@ -18,7 +18,8 @@ struct JacobianMismatch {
 };
 
 /// Compares every constraint set's analytic Jacobian at x with central differences
-/// (relative step h_j = step * max(1, |x_j|)). Error = |a - n| / max(1, |a|, |n|).
+/// (relative step h_j = step * max(1, |x_j|)). Error = |a - n| / max(1, |a|, |n|), less the
+/// rounding noise of the difference quotient (8 eps |g_i| / 2h, relative to the same scale).
 /// Returns the mismatches with error > tol (at most max_report of them), worst first.
 std::vector<JacobianMismatch> CheckJacobian(const Nlp& nlp, const Eigen::VectorXd& x,
                                             double tol = 1e-6, double step = 1e-6,

@@ -51,6 +51,12 @@ Eigen::VectorXd Nlp::InitialGuess() const {
   return x;
 }
 
+void Nlp::SetInitialGuess(const Eigen::VectorXd& x) {
+  if (x.size() != n_vars_) throw std::logic_error("Nlp::SetInitialGuess: size mismatch");
+  for (auto& v : variables_)
+    v.initial = x.segment(v.offset, v.size()).cwiseMax(v.lower).cwiseMin(v.upper);
+}
+
 void Nlp::VariableBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const {
   lo.resize(n_vars_);
   hi.resize(n_vars_);

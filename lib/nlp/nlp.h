@@ -101,6 +101,9 @@ class Nlp {
   int constraint_offset(int i) const { return row_offsets_[i]; }
 
   Eigen::VectorXd InitialGuess() const;
+  /// Replaces the initial guess (size n_variables(); clipped to the bounds), e.g. to start
+  /// from the solution of a related NLP with the same variables.
+  void SetInitialGuess(const Eigen::VectorXd& x);
   void VariableBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const;
   void ConstraintBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const;
   double Objective(const Eigen::VectorXd& x) const;

@@ -9,8 +9,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <string>
 #include <stdexcept>
 
 #include "nlp/solver.h"
@@ -200,28 +198,6 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   o.SetNumericValue("tol", options.tol);
   o.SetNumericValue("constr_viol_tol", options.constr_viol_tol);
   o.SetStringValue("jacobian_approximation", "exact");
-  if (const char* extra = std::getenv("TOWR_IPOPT_OPTIONS")) {  // EXPERIMENT
-    std::string all(extra);
-    size_t pos = 0;
-    while (pos < all.size()) {
-      size_t end = all.find(',', pos);
-      if (end == std::string::npos) end = all.size();
-      const std::string kv = all.substr(pos, end - pos);
-      const size_t eq = kv.find('=');
-      const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-      char* e = nullptr;
-      const double num = std::strtod(v.c_str(), &e);
-      if (e && *e == 0) {
-        if (v.find('.') == std::string::npos && v.find('e') == std::string::npos)
-          o.SetIntegerValue(k, static_cast<int>(num));
-        else
-          o.SetNumericValue(k, num);
-      } else {
-        o.SetStringValue(k, v);
-      }
-      pos = end + 1;
-    }
-  }
   if (app->Initialize() != Ipopt::Solve_Succeeded)
     throw std::runtime_error("Ipopt failed to initialize");
 

@@ -35,7 +35,6 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
                      "'" + FormulationName(p.formulation) +
                          "' is not implemented yet in this version (only srbd_phase)");
 
-  SrbdPhaseFormulation formulation(p, *terrain, schedule);
   SolverOptions opt;
   opt.max_iter = p.solver.max_iter;
   opt.max_cpu_time = p.solver.max_cpu_time;
@@ -43,11 +42,33 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   opt.hessian = p.solver.hessian;
   opt.linear_solver = p.solver.linear_solver;
   opt.print_level = p.solver.print_level;
-  try {
-    result.solver = SolveNlp(formulation.nlp(), opt, progress);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(p.source_file, 0, 0, "solver", e.what());
+  auto solve = [&](Nlp& nlp) {
+    try {
+      return SolveNlp(nlp, opt, progress);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(p.source_file, 0, 0, "solver", e.what());
+    }
+  };
+
+  // Stage 1 without the swing-clearance rows: they make the feasible set of a swing over an
+  // edge narrow and kinked, which traps Ipopt far from a motion. Stage 2 adds them and starts
+  // from the stage-1 plan; it is skipped when that plan already clears the terrain.
+  SrbdPhaseFormulation relaxed(p, *terrain, schedule, {/*swing_clearance=*/false});
+  const SolverResult first = solve(relaxed.nlp());
+  SrbdPhaseFormulation full(p, *terrain, schedule, {/*swing_clearance=*/true});
+  full.nlp().SetInitialGuess(first.x);
+  result.solver = first;
+  if (!first.converged || full.nlp().MaxViolation(first.x) > opt.constr_viol_tol) {
+    opt.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - first.solve_time_s);
+    opt.max_iter = std::max(1, p.solver.max_iter - first.iterations);
+    result.solver = solve(full.nlp());
+    result.solver.iterations += first.iterations;
+    result.solver.solve_time_s += first.solve_time_s;
+    result.solver.eval_time_s += first.eval_time_s;
+  } else {
+    result.solver.max_violation = full.nlp().MaxViolation(first.x);
   }
+  SrbdPhaseFormulation& formulation = full;
   result.n_jacobian_nonzeros = formulation.nlp().n_jacobian_nonzeros();
   result.trajectory = formulation.Sample(result.solver.x, p.output.sample_dt);
   result.verify = Verify(p, *terrain, formulation.Sample(result.solver.x, kVerifyDt));

@@ -48,8 +48,8 @@ struct GaitConfig {
 };
 
 struct Discretization {
-  double base_poly_duration = 0.05;  ///< [s] duration of each base Hermite polynomial
-  double dt_dynamics = 0.05;         ///< [s] dynamics constraint spacing
+  double base_poly_duration = 0.025; ///< [s] duration of each base Hermite polynomial
+  double dt_dynamics = 0.025;        ///< [s] dynamics constraint spacing
   double dt_range_of_motion = 0.05;  ///< [s] range-of-motion constraint spacing
   int polys_per_swing = 2;           ///< [-] foot motion polynomials per swing
   int polys_per_stance_force = 3;    ///< [-] force polynomials per stance

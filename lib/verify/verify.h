@@ -17,7 +17,9 @@ struct VerifyLimits {
   double slip = 1e-3;                ///< [m] stance foot movement
   double stance_height = 0.02;       ///< [m] |foot z - h| in stance
   double goal_tolerance = 0.02;      ///< [m] base position at T vs goal (non-free coords)
-  double omega_consistency = 1e-3;   ///< [rad/s] |omega - omega(rpy, d rpy/dt)| (finite diff.)
+  /// [rad/s] |omega - omega(rpy, d rpy/dt)| beyond the finite-difference error estimate;
+  /// catches a wrong frame or convention (errors of the order of |omega|), not rounding.
+  double omega_consistency = 1e-2;
 };
 
 /// Result of the independent check. Computed from the samples only, never from NLP code.

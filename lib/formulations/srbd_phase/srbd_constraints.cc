@@ -16,11 +16,8 @@ using Mat3 = Eigen::Matrix3d;
 // ---------------------------------------------------------------------------------------
 class DynamicsConstraint : public ConstraintSet {
  public:
-  DynamicsConstraint(const SrbdModel& m, std::vector<double> times, double band_lin,
-                     double band_ang)
-      : ConstraintSet(band_lin > 0 || band_ang > 0 ? "dynamics_between" : "dynamics",
-                      6 * static_cast<int>(times.size())),
-        m_(m), times_(times), band_lin_(band_lin), band_ang_(band_ang) {
+  DynamicsConstraint(const SrbdModel& m, std::vector<double> times)
+      : ConstraintSet("dynamics", 6 * static_cast<int>(times.size())), m_(m), times_(times) {
     for (double t : times_) {
       pat_lin_.push_back(m_.base_lin.PossibleNodes(t));
       pat_ang_.push_back(m_.base_ang.PossibleNodes(t));
@@ -35,11 +32,8 @@ class DynamicsConstraint : public ConstraintSet {
   }
 
   void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
-    for (size_t k = 0; k < times_.size(); ++k) {
-      hi.segment<3>(6 * k).setConstant(band_lin_);
-      hi.segment<3>(6 * k + 3).setConstant(band_ang_);
-    }
-    lo = -hi;
+    lo.setZero();
+    hi.setZero();
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
@@ -161,7 +155,6 @@ class DynamicsConstraint : public ConstraintSet {
 
   const SrbdModel& m_;
   std::vector<double> times_;
-  double band_lin_, band_ang_;
   std::vector<std::vector<int>> pat_lin_, pat_ang_;
   std::vector<std::vector<std::vector<int>>> pat_motion_, pat_force_;
 };
@@ -674,9 +667,8 @@ class TotalDurationConstraint : public ConstraintSet {
 }  // namespace
 
 std::unique_ptr<ConstraintSet> MakeDynamicsConstraint(const SrbdModel& m,
-                                                      const std::vector<double>& times,
-                                                      double band_lin, double band_ang) {
-  return std::make_unique<DynamicsConstraint>(m, times, band_lin, band_ang);
+                                                      const std::vector<double>& times) {
+  return std::make_unique<DynamicsConstraint>(m, times);
 }
 std::unique_ptr<ConstraintSet> MakeBaseAccelerationContinuity(const SrbdModel& m) {
   return std::make_unique<BaseAccelerationContinuity>(m);

@@ -11,11 +11,8 @@ namespace towr {
 ///   g_lin = r'' + g e_z - sum f_i / m                          = 0   [m/s^2]
 ///   g_ang = I_W w' + w x (I_W w) - sum (p_i - r) x f_i         = 0   [N m]
 /// with I_W = R I_B R^T, w = M(e) e', w' = M e'' + M' e' (math/euler_zyx.h).
-/// `band_lin` [m/s^2] and `band_ang` [N m] relax the rows to |g| <= band (0 = equality):
-/// used between the exact instants to bound the residual there.
 std::unique_ptr<ConstraintSet> MakeDynamicsConstraint(const SrbdModel& m,
-                                                      const std::vector<double>& times,
-                                                      double band_lin = 0, double band_ang = 0);
+                                                      const std::vector<double>& times);
 
 /// Base linear and angular acceleration continuous at the base polynomial junctions [m/s^2].
 std::unique_ptr<ConstraintSet> MakeBaseAccelerationContinuity(const SrbdModel& m);

@@ -21,19 +21,69 @@ std::vector<double> Grid(double horizon, double dt) {
   return t;
 }
 
-/// Initial guess for the base position at time t: straight line from start to goal, raised
-/// where the terrain rises above it (pits and gaps are ignored).
-Vec3 BasePosGuess(const Problem& p, const Terrain& terrain, double t) {
-  const double s = t / p.duration;
-  Vec3 r = (1 - s) * p.initial.base.pos + s * p.goal.base.pos;
-  const double standing = terrain.Height(r.x(), r.y()) + p.robot.NominalHeight();
-  r.z() = std::max(r.z(), standing);
-  return r;
+/// Initial guess for the base pose at time t. The xy position and the yaw follow the straight
+/// line from start to goal. Under each nominal foot position the ground level is estimated as
+/// the highest terrain point in 80 % of the foot's range-of-motion box, not lower than the
+/// ground of the straight line (so pits and gaps are crossed at the surrounding level); the
+/// base stands the nominal height above the mean of these levels and is pitched and rolled
+/// like the plane through them (feet in front higher: nose up). Start and goal poses are met
+/// exactly by blending the differences in linearly.
+struct BasePose {
+  Vec3 pos, rpy;
+};
+
+BasePose TerrainPose(const Problem& p, const Terrain& terrain, double s) {
+  const Vec3 line = (1 - s) * p.initial.base.pos + s * p.goal.base.pos;
+  const double yaw = (1 - s) * p.initial.base.rpy.z() + s * p.goal.base.rpy.z();
+  const double c = std::cos(yaw), sn = std::sin(yaw);
+  const double h_nom = p.robot.NominalHeight();
+  const double floor = line.z() - h_nom;
+  const int n = p.robot.NumFeet();
+  std::vector<double> bx(n), by(n), g(n);
+  for (int i = 0; i < n; ++i) {
+    const FootModel& f = p.robot.feet[i];
+    bx[i] = f.nominal_B.x();
+    by[i] = f.nominal_B.y();
+    double best = floor;
+    for (int ix = -1; ix <= 1; ++ix)
+      for (int iy = -1; iy <= 1; ++iy) {
+        const double ox = bx[i] + ix * 0.8 * f.range_of_motion.x();
+        const double oy = by[i] + iy * 0.8 * f.range_of_motion.y();
+        best = std::max(best, terrain.Height(line.x() + c * ox - sn * oy,
+                                             line.y() + sn * ox + c * oy));
+      }
+    g[i] = best;
+  }
+  // Least-squares plane g = a + b_x x + b_y y in the yawed base frame.
+  double mx = 0, my = 0, mg = 0;
+  for (int i = 0; i < n; ++i) {
+    mx += bx[i] / n;
+    my += by[i] / n;
+    mg += g[i] / n;
+  }
+  double sxx = 0, syy = 0, sxg = 0, syg = 0;
+  for (int i = 0; i < n; ++i) {
+    sxx += (bx[i] - mx) * (bx[i] - mx);
+    syy += (by[i] - my) * (by[i] - my);
+    sxg += (bx[i] - mx) * (g[i] - mg);
+    syg += (by[i] - my) * (g[i] - mg);
+  }
+  BasePose pose;
+  pose.pos = Vec3(line.x(), line.y(), mg + h_nom);
+  const double pitch = sxx > 1e-6 ? -std::atan(sxg / sxx) : 0.0;
+  const double roll = syy > 1e-6 ? std::atan(syg / syy) : 0.0;
+  pose.rpy = Vec3(roll, pitch, yaw);
+  return pose;
 }
 
-Vec3 BaseRpyGuess(const Problem& p, double t) {
-  const double s = t / p.duration;
-  return (1 - s) * p.initial.base.rpy + s * p.goal.base.rpy;
+BasePose BasePoseGuess(const Problem& p, const Terrain& terrain, double t) {
+  const double s = std::clamp(t / p.duration, 0.0, 1.0);
+  const BasePose start = TerrainPose(p, terrain, 0), end = TerrainPose(p, terrain, 1);
+  BasePose pose = TerrainPose(p, terrain, s);
+  pose.pos.z() += (1 - s) * (p.initial.base.pos.z() - start.pos.z()) +
+                  s * (p.goal.base.pos.z() - end.pos.z());
+  pose.rpy += (1 - s) * (p.initial.base.rpy - start.rpy) + s * (p.goal.base.rpy - end.rpy);
+  return pose;
 }
 
 /// Initial foothold guess for `foot` at time t: the point of the foot's range-of-motion box
@@ -41,11 +91,12 @@ Vec3 BaseRpyGuess(const Problem& p, double t) {
 /// the nominal foot height, on locally even ground (no edges, gentle slope), preferring the
 /// nominal position. Keeps the first guess out of gaps and off step edges.
 Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double t) {
-  const Vec3 r = BasePosGuess(p, terrain, t);
-  const double yaw = BaseRpyGuess(p, t).z();
+  const BasePose pose = BasePoseGuess(p, terrain, t);
+  const Vec3& r = pose.pos;
+  const double yaw = pose.rpy.z();
   const FootModel& fm = p.robot.feet[foot];
   const double c = std::cos(yaw), s = std::sin(yaw);
-  const double z_des = r.z() + fm.nominal_B.z();
+  const double z_des = (r + EulerZyx(pose.rpy).R * fm.nominal_B).z();
   constexpr int kNx = 9, kNy = 5;
   constexpr double kProbe = 0.03;  // [m] neighbourhood that must be even
   Vec3 best = Vec3::Zero();
@@ -79,9 +130,10 @@ Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double 
 }  // namespace
 
 SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
-                                           const ContactSchedule& schedule)
+                                           const ContactSchedule& schedule, Options options)
     : problem_(problem),
       terrain_(terrain),
+      options_(options),
       model_(std::make_unique<SrbdModel>(problem, terrain, schedule)) {
   AddVariables();
   AddConstraints();
@@ -104,17 +156,13 @@ void SrbdPhaseFormulation::AddVariables() {
     const double dt = T / (nn - 1);
     for (int n = 0; n < nn; ++n) {
       const double t = n * dt;
-      Vec3 pos, vel;
-      if (angular) {
-        pos = BaseRpyGuess(p, t);
-        vel = (p.goal.base.rpy - p.initial.base.rpy) / T;
-      } else {
-        pos = BasePosGuess(p, terrain_, t);
-        const double h = std::min(dt, T - t);
-        vel = (BasePosGuess(p, terrain_, std::min(t + h, T)) -
-               BasePosGuess(p, terrain_, std::max(t - dt, 0.0))) /
-              (std::min(t + h, T) - std::max(t - dt, 0.0));
-      }
+      auto guess = [&](double tt) {
+        const BasePose b = BasePoseGuess(p, terrain_, tt);
+        return angular ? b.rpy : b.pos;
+      };
+      const Vec3 pos = guess(t);
+      const double ta = std::max(t - dt, 0.0), tb = std::min(t + dt, T);
+      const Vec3 vel = (guess(tb) - guess(ta)) / (tb - ta);
       v.initial.segment<3>(6 * n) = pos;
       v.initial.segment<3>(6 * n + 3) = vel;
     }
@@ -300,26 +348,13 @@ void SrbdPhaseFormulation::AddVariables() {
 void SrbdPhaseFormulation::AddConstraints() {
   const SrbdModel& m = *model_;
   const Discretization& disc = problem_.discretization;
-  const std::vector<double> exact = Grid(m.horizon, disc.dt_dynamics);
-  nlp_.AddConstraint(MakeDynamicsConstraint(m, exact));
-  // Between the exact instants the residual is bounded (not zeroed, which would
-  // over-constrain the cubic base): |g_lin| <= kBandLin, and |g_ang| small enough that the
-  // angular acceleration error |I_W^-1 g_ang| <= kBandAng for the smallest inertia.
-  constexpr double kBandLin = 1.0;  // [m/s^2]
-  constexpr double kBandAng = 1.5;  // [rad/s^2]
-  std::vector<double> mid;
-  for (size_t k = 0; k + 1 < exact.size(); ++k) mid.push_back(0.5 * (exact[k] + exact[k + 1]));
-  const double i_min = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m.robot.inertia_B)
-                           .eigenvalues()
-                           .minCoeff();
-  if (!mid.empty())
-    nlp_.AddConstraint(MakeDynamicsConstraint(m, mid, kBandLin, kBandAng * i_min / std::sqrt(3.0)));
+  nlp_.AddConstraint(MakeDynamicsConstraint(m, Grid(m.horizon, disc.dt_dynamics)));
   if (m.base_lin.segments().size() > 1) nlp_.AddConstraint(MakeBaseAccelerationContinuity(m));
   nlp_.AddConstraint(MakeRangeOfMotionConstraint(m, Grid(m.horizon, disc.dt_range_of_motion)));
   nlp_.AddConstraint(MakeTerrainConstraint(m));
-  nlp_.AddConstraint(MakeSwingClearanceConstraint(m, 3, 0.0));
+  if (options_.swing_clearance) nlp_.AddConstraint(MakeSwingClearanceConstraint(m, 3, 0.0));
   nlp_.AddConstraint(MakeForceConstraint(m));
-  nlp_.AddConstraint(MakeSwingConstraint(m));
+  if (options_.swing_shape) nlp_.AddConstraint(MakeSwingConstraint(m));
   if (problem_.gait.optimize_timing) nlp_.AddConstraint(MakeTotalDurationConstraint(m));
 }
 

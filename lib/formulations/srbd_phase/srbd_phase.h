@@ -12,8 +12,18 @@ namespace towr {
 /// sampled trajectory.
 class SrbdPhaseFormulation {
  public:
+  /// Which constraint sets to build.
+  struct Options {
+    /// Keep swinging feet above the terrain between the nodes (swing_clearance).
+    bool swing_clearance = true;
+    /// TOWR's swing regularizer (inner swing nodes on the line between the footholds, mean
+    /// swing velocity). Off by default: it slows convergence and forbids swings that go up
+    /// before they go forward, which edges need.
+    bool swing_shape = false;
+  };
+
   SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
-                       const ContactSchedule& schedule);
+                       const ContactSchedule& schedule, Options options);
 
   Nlp& nlp() { return nlp_; }
   const Nlp& nlp() const { return nlp_; }
@@ -30,6 +40,7 @@ class SrbdPhaseFormulation {
 
   const Problem& problem_;
   const Terrain& terrain_;
+  Options options_;
   std::unique_ptr<SrbdModel> model_;
   Nlp nlp_;
 };
