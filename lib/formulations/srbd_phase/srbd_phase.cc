@@ -86,8 +86,8 @@ BasePose BasePoseGuess(const Problem& p, const Terrain& terrain, double t) {
   return pose;
 }
 
-/// Initial foothold guess for `foot` at time t: the point of the foot's range-of-motion box
-/// (around the nominal position under the guessed base) whose terrain height is closest to
+/// Initial foothold guess for `foot` at time t: the point of (twice, along x) the foot's
+/// range-of-motion box (around the nominal position under the guessed base) whose terrain height is closest to
 /// the nominal foot height, on locally even ground (no edges, gentle slope), preferring the
 /// nominal position. Keeps the first guess out of gaps and off step edges.
 Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double t) {
@@ -97,13 +97,13 @@ Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double 
   const FootModel& fm = p.robot.feet[foot];
   const double c = std::cos(yaw), s = std::sin(yaw);
   const double z_des = (r + EulerZyx(pose.rpy).R * fm.nominal_B).z();
-  constexpr int kNx = 9, kNy = 5;
+  constexpr int kNx = 17, kNy = 5;
   constexpr double kProbe = 0.03;  // [m] neighbourhood that must be even
   Vec3 best = Vec3::Zero();
   double best_score = std::numeric_limits<double>::infinity();
   for (int ix = 0; ix < kNx; ++ix) {
     for (int iy = 0; iy < kNy; ++iy) {
-      const double ox = (2.0 * ix / (kNx - 1) - 1) * 0.8 * fm.range_of_motion.x();
+      const double ox = (2.0 * ix / (kNx - 1) - 1) * 2.0 * fm.range_of_motion.x();
       const double oy = (2.0 * iy / (kNy - 1) - 1) * 0.8 * fm.range_of_motion.y();
       const double bx = fm.nominal_B.x() + ox, by = fm.nominal_B.y() + oy;
       const double x = r.x() + c * bx - s * by, y = r.y() + s * bx + c * by;
@@ -116,7 +116,7 @@ Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double 
       }
       const double slope = terrain.Gradient(x, y).norm();
       const double score = std::abs(h - z_des) + 2.0 * rough + 0.05 * slope +
-                           0.02 * (std::abs(ox) / fm.range_of_motion.x() +
+                           0.01 * (std::abs(ox) / fm.range_of_motion.x() +
                                    std::abs(oy) / fm.range_of_motion.y());
       if (score < best_score) {
         best_score = score;
