@@ -42,12 +42,31 @@ const SrbdPhaseFormulation::Options kAllConstraints{/*swing_clearance=*/true,
 
 class SrbdJacobianTest : public ::testing::TestWithParam<Case> {};
 
+/// A 1.6 s task of the case's robot walking (hopping) 1.2 m, two steps per foot.
+struct TaskSetup {
+  explicit TaskSetup(const Case& c)
+      : problem(testing::TestProblem(c.robot, c.terrain, 1.6, 1.2,
+                                     c.robot == "monoped" ? "hop" : "walk", 2, c.timing)),
+        terrain(MakeTerrain(problem.terrain)),
+        formulation(std::make_unique<SrbdPhaseFormulation>(problem, *terrain, problem.gait.phases,
+                                                           kAllConstraints)) {}
+  Problem problem;
+  std::unique_ptr<Terrain> terrain;
+  std::unique_ptr<SrbdPhaseFormulation> formulation;
+};
+
+TEST(SrbdJacobianCoverage, AllOptionalConstraintSetsAreChecked) {
+  TaskSetup setup({"biped", TerrainType::kFlat, true});
+  std::vector<std::string> names;
+  for (const auto& c : setup.formulation->nlp().constraints()) names.push_back(c->name());
+  for (const char* n : {"dynamics", "base_acceleration_continuity", "range_of_motion", "terrain",
+                        "swing_clearance", "force", "swing", "total_duration"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+}
+
 TEST_P(SrbdJacobianTest, MatchesFiniteDifferences) {
-  const Case& c = GetParam();
-  const std::string pattern = c.robot == "monoped" ? "hop" : "walk";
-  Problem p = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2, pattern, 2, c.timing);
-  auto terrain = MakeTerrain(p.terrain);
-  SrbdPhaseFormulation f(p, *terrain, p.gait.phases, {});
+  TaskSetup setup(GetParam());
+  SrbdPhaseFormulation& f = *setup.formulation;
   for (unsigned seed : {1u, 2u}) {
     const Eigen::VectorXd x = RandomPoint(f.nlp(), seed);
     const auto bad = CheckJacobian(f.nlp(), x, 1e-6);
@@ -59,11 +78,8 @@ TEST_P(SrbdJacobianTest, MatchesFiniteDifferences) {
 }
 
 TEST_P(SrbdJacobianTest, PatternIdenticalAtTwoPoints) {
-  const Case& c = GetParam();
-  const std::string pattern = c.robot == "monoped" ? "hop" : "walk";
-  Problem p = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2, pattern, 2, c.timing);
-  auto terrain = MakeTerrain(p.terrain);
-  SrbdPhaseFormulation f(p, *terrain, p.gait.phases, {});
+  TaskSetup setup(GetParam());
+  SrbdPhaseFormulation& f = *setup.formulation;
   for (unsigned seed : {3u, 4u}) {
     const Eigen::VectorXd x = RandomPoint(f.nlp(), seed);
     JacobianWriter w(JacobianWriter::Mode::kStructure);
@@ -77,11 +93,8 @@ TEST_P(SrbdJacobianTest, PatternIdenticalAtTwoPoints) {
 }
 
 TEST_P(SrbdJacobianTest, EveryRowIsWritten) {
-  const Case& c = GetParam();
-  const std::string pattern = c.robot == "monoped" ? "hop" : "walk";
-  Problem p = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2, pattern, 2, c.timing);
-  auto terrain = MakeTerrain(p.terrain);
-  SrbdPhaseFormulation f(p, *terrain, p.gait.phases, {});
+  TaskSetup setup(GetParam());
+  SrbdPhaseFormulation& f = *setup.formulation;
   Eigen::VectorXd g = Eigen::VectorXd::Constant(f.nlp().n_constraints(), NAN);
   f.nlp().Constraints(RandomPoint(f.nlp(), 5), g);
   for (int i = 0; i < g.size(); ++i) EXPECT_TRUE(std::isfinite(g[i])) << "row " << i;
