@@ -22,3 +22,13 @@ foreach(name ${E2E_PROBLEMS})
                    -DOUT=${CMAKE_BINARY_DIR}/e2e/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_solve.cmake)
   set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# ANYmal across TOWR's chimney (a 72 degree wall over a pit, friction 0.5) is impossible:
+# the solve must end within its time limit, exit 1, converged: false, and say so.
+add_test(NAME e2e_impossible_anymal_chimney
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/anymal_flat.yaml
+                 "-DEXTRA=--set;terrain=chimney;--set;goal.base.pos=[3.0,0,nominal];--set;solver.max_cpu_time=10"
+                 -DOUT=${CMAKE_BINARY_DIR}/e2e/impossible_anymal_chimney
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_expect_fail.cmake)
+set_tests_properties(e2e_impossible_anymal_chimney PROPERTIES TIMEOUT 120)
