@@ -32,3 +32,11 @@ add_test(NAME e2e_impossible_anymal_chimney
                  -DOUT=${CMAKE_BINARY_DIR}/e2e/impossible_anymal_chimney
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_expect_fail.cmake)
 set_tests_properties(e2e_impossible_anymal_chimney PROPERTIES TIMEOUT 120)
+
+# Deterministic output, and the resolved problem.yaml reproduces the run.
+add_test(NAME e2e_reproducible_hyq_walk_flat
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/hyq_walk_flat.yaml
+                 -DOUT=${CMAKE_BINARY_DIR}/e2e/reproducible_hyq_walk_flat
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.cmake)
+set_tests_properties(e2e_reproducible_hyq_walk_flat PROPERTIES TIMEOUT 300)

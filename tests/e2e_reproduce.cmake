@@ -1,0 +1,22 @@
+# Solving the written problem.yaml again reproduces the run byte for byte (trajectory.csv and
+# phases.csv), and so does solving the original twice. Arguments: CLI, PROBLEM, OUT.
+file(REMOVE_RECURSE ${OUT})
+foreach(run a b)
+  execute_process(COMMAND ${CLI} solve ${PROBLEM} -o ${OUT}/${run} -q --no-render RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "solve ${PROBLEM} (${run}) exited ${rc}")
+  endif()
+endforeach()
+execute_process(COMMAND ${CLI} solve ${OUT}/a/problem.yaml -o ${OUT}/c -q --no-render RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "solve of the resolved ${OUT}/a/problem.yaml exited ${rc}")
+endif()
+foreach(file trajectory.csv phases.csv problem.yaml)
+  foreach(run b c)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/a/${file} ${OUT}/${run}/${file}
+                    RESULT_VARIABLE diff)
+    if(NOT diff EQUAL 0)
+      message(FATAL_ERROR "${file} of run ${run} differs from run a")
+    endif()
+  endforeach()
+endforeach()
