@@ -309,7 +309,8 @@ class TerrainConstraint : public ConstraintSet {
   explicit TerrainConstraint(const SrbdModel& m) : ConstraintSet("terrain", 0), m_(m) {
     for (int i = 0; i < m.num_feet(); ++i)
       for (int n = 0; n < m.motion[i].num_nodes(); ++n)
-        rows_.push_back({i, n, m.motion[i].NodeIsConstant(n)});
+        rows_.push_back({i, n, m.motion[i].NodeIsConstant(n),
+                         n > 0 && n + 1 < m.motion[i].num_nodes()});
     set_rows(static_cast<int>(rows_.size()));
   }
 
@@ -323,7 +324,7 @@ class TerrainConstraint : public ConstraintSet {
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     for (size_t r = 0; r < rows_.size(); ++r) {
       const Vec3 p = m_.motion[rows_[r].foot].NodePos(x, rows_[r].node);
-      g[r] = p.z() - m_.terrain.Height(p.x(), p.y());
+      g[r] = p.z() - Ground(r).Height(p.x(), p.y());
     }
   }
 
@@ -331,7 +332,7 @@ class TerrainConstraint : public ConstraintSet {
     for (size_t r = 0; r < rows_.size(); ++r) {
       const auto& spline = m_.motion[rows_[r].foot];
       const Vec3 p = spline.NodePos(x, rows_[r].node);
-      const Eigen::Vector2d grad = m_.terrain.Gradient(p.x(), p.y());
+      const Eigen::Vector2d grad = Ground(r).Gradient(p.x(), p.y());
       const int v = spline.nodes()[rows_[r].node].pos_var;
       jac.Add(r, v, -grad.x());
       jac.Add(r, v + 1, -grad.y());
@@ -343,7 +344,12 @@ class TerrainConstraint : public ConstraintSet {
   struct Row {
     int foot, node;
     bool stance;
+    bool inner;  ///< not the first or last node (those may be fixed by the task)
   };
+  /// Stance feet stand on the terrain; inner swing nodes stay above the swing envelope.
+  const Terrain& Ground(size_t r) const {
+    return rows_[r].stance || !rows_[r].inner ? m_.terrain : m_.SwingTerrain();
+  }
   const SrbdModel& m_;
   std::vector<Row> rows_;
 };
@@ -372,7 +378,7 @@ class SwingClearanceConstraint : public ConstraintSet {
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     for (size_t r = 0; r < rows_.size(); ++r) {
       Point pt = Compute(x, rows_[r], false);
-      g[r] = pt.p.z() - m_.terrain.Height(pt.p.x(), pt.p.y());
+      g[r] = pt.p.z() - m_.SwingTerrain().Height(pt.p.x(), pt.p.y());
     }
   }
 
@@ -382,7 +388,7 @@ class SwingClearanceConstraint : public ConstraintSet {
       const auto& spline = m_.motion[row.foot];
       const auto& seg = spline.segments()[row.segment];
       Point pt = Compute(x, row, true);
-      const Eigen::Vector2d grad = m_.terrain.Gradient(pt.p.x(), pt.p.y());
+      const Eigen::Vector2d grad = m_.SwingTerrain().Gradient(pt.p.x(), pt.p.y());
       const Vec3 dg_dp(-grad.x(), -grad.y(), 1.0);
       const int nodes[2] = {seg.node0, seg.node1};
       for (int q = 0; q < 2; ++q) {

@@ -27,6 +27,10 @@ struct SrbdModel {
   PhaseSpline base_ang;
   std::vector<PhaseSpline> motion;  ///< per foot
   std::vector<PhaseSpline> force;   ///< per foot
+  /// Terrain that swinging feet must stay above (swing-node and swing_clearance rows): a
+  /// smooth upper envelope of `terrain` if the formulation sets one, else `terrain` itself.
+  const Terrain* swing_terrain = nullptr;
+  const Terrain& SwingTerrain() const { return swing_terrain ? *swing_terrain : terrain; }
 
   int num_feet() const { return static_cast<int>(motion.size()); }
   /// Is phase k of foot i a stance phase?

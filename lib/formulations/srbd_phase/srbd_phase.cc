@@ -6,6 +6,7 @@
 
 #include "formulations/srbd_phase/srbd_constraints.h"
 #include "math/euler_zyx.h"
+#include "terrain/terrain_envelope.h"
 
 namespace towr {
 namespace {
@@ -86,8 +87,9 @@ BasePose BasePoseGuess(const Problem& p, const Terrain& terrain, double t) {
   return pose;
 }
 
-/// Initial foothold guess for `foot` at time t: the point of (twice, along x) the foot's
-/// range-of-motion box (around the nominal position under the guessed base) whose terrain height is closest to
+/// Initial foothold guess for `foot` at time t: the point of the foot's range-of-motion box
+/// (around the nominal position under the guessed base; twice as long along x if nothing in it
+/// is acceptable) whose terrain height is closest to
 /// the nominal foot height, on locally even ground (no edges, gentle slope), preferring the
 /// nominal position. Keeps the first guess out of gaps and off step edges.
 Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double t) {
@@ -97,32 +99,43 @@ Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double 
   const FootModel& fm = p.robot.feet[foot];
   const double c = std::cos(yaw), s = std::sin(yaw);
   const double z_des = (r + EulerZyx(pose.rpy).R * fm.nominal_B).z();
-  constexpr int kNx = 17, kNy = 5;
+  constexpr int kNy = 5;
   constexpr double kProbe = 0.03;  // [m] neighbourhood that must be even
   Vec3 best = Vec3::Zero();
-  double best_score = std::numeric_limits<double>::infinity();
-  for (int ix = 0; ix < kNx; ++ix) {
-    for (int iy = 0; iy < kNy; ++iy) {
-      const double ox = (2.0 * ix / (kNx - 1) - 1) * 2.0 * fm.range_of_motion.x();
-      const double oy = (2.0 * iy / (kNy - 1) - 1) * 0.8 * fm.range_of_motion.y();
-      const double bx = fm.nominal_B.x() + ox, by = fm.nominal_B.y() + oy;
-      const double x = r.x() + c * bx - s * by, y = r.y() + s * bx + c * by;
-      const double h = terrain.Height(x, y);
-      double rough = 0;
-      for (int k = 0; k < 4; ++k) {
-        const double dx = (k == 0 ? kProbe : k == 1 ? -kProbe : 0);
-        const double dy = (k == 2 ? kProbe : k == 3 ? -kProbe : 0);
-        rough = std::max(rough, std::abs(terrain.Height(x + dx, y + dy) - h));
-      }
-      const double slope = terrain.Gradient(x, y).norm();
-      const double score = std::abs(h - z_des) + 2.0 * rough + 0.05 * slope +
-                           0.01 * (std::abs(ox) / fm.range_of_motion.x() +
-                                   std::abs(oy) / fm.range_of_motion.y());
-      if (score < best_score) {
-        best_score = score;
-        best = Vec3(x, y, h);
+  // Pass 0 searches 80 % of the range-of-motion box; only if its best point lies more than a
+  // leg length below the nominal foot height (a gap or pit), pass 1 searches twice the range
+  // along x.
+  for (int pass = 0; pass < 2; ++pass) {
+    const int nx = pass == 0 ? 9 : 17;
+    const double span = pass == 0 ? 0.8 : 2.0;
+    const double w_dist = pass == 0 ? 0.02 : 0.01;
+    double best_score = std::numeric_limits<double>::infinity();
+    bool acceptable = false;
+    for (int ix = 0; ix < nx; ++ix) {
+      for (int iy = 0; iy < kNy; ++iy) {
+        const double ox = (2.0 * ix / (nx - 1) - 1) * span * fm.range_of_motion.x();
+        const double oy = (2.0 * iy / (kNy - 1) - 1) * 0.8 * fm.range_of_motion.y();
+        const double bx = fm.nominal_B.x() + ox, by = fm.nominal_B.y() + oy;
+        const double x = r.x() + c * bx - s * by, y = r.y() + s * bx + c * by;
+        const double h = terrain.Height(x, y);
+        double rough = 0;
+        for (int k = 0; k < 4; ++k) {
+          const double dx = (k == 0 ? kProbe : k == 1 ? -kProbe : 0);
+          const double dy = (k == 2 ? kProbe : k == 3 ? -kProbe : 0);
+          rough = std::max(rough, std::abs(terrain.Height(x + dx, y + dy) - h));
+        }
+        const double slope = terrain.Gradient(x, y).norm();
+        const double score = std::abs(h - z_des) + 2.0 * rough + 0.05 * slope +
+                             w_dist * (std::abs(ox) / fm.range_of_motion.x() +
+                                       std::abs(oy) / fm.range_of_motion.y());
+        if (score < best_score) {
+          best_score = score;
+          best = Vec3(x, y, h);
+          acceptable = h > z_des - p.robot.NominalHeight();
+        }
       }
     }
+    if (acceptable) break;
   }
   return best;
 }
@@ -135,6 +148,28 @@ SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain
       terrain_(terrain),
       options_(options),
       model_(std::make_unique<SrbdModel>(problem, terrain, schedule)) {
+  if (options_.swing_envelope) {
+    // Envelope over the task's xy box (start and goal base, initial feet), padded by the
+    // reach of the legs plus a margin.
+    Eigen::Vector2d lo = problem.initial.base.pos.head<2>(), hi = lo;
+    auto add = [&](const Eigen::Vector2d& q) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    };
+    add(problem.goal.base.pos.head<2>());
+    for (const auto& f : problem.initial.feet) add(f.head<2>());
+    double reach = 0;
+    for (const auto& f : problem.robot.feet)
+      reach = std::max(reach, f.nominal_B.head<2>().norm() + f.range_of_motion.head<2>().norm());
+    const double pad = reach + 0.5;
+    lo -= Eigen::Vector2d::Constant(pad);
+    hi += Eigen::Vector2d::Constant(pad);
+    // 1 cm grid (coarser for very large tasks), 1 cm smoothing, dilation = smoothing + 2 cells.
+    const double area = (hi - lo).prod();
+    const double res = std::max(0.01, std::sqrt(area / 4e5));
+    envelope_ = std::make_unique<EnvelopeTerrain>(terrain, lo, hi, res, 3 * res, res);
+    model_->swing_terrain = envelope_.get();
+  }
   AddVariables();
   AddConstraints();
   nlp_.Finalize();
@@ -239,7 +274,8 @@ void SrbdPhaseFormulation::AddVariables() {
       node_pos[last_node] = NominalFoothold(p, terrain_, i, T);
       node_set[last_node] = true;
     }
-    // Inner swing nodes: on the line between the neighbouring set nodes, lifted.
+    // Inner swing nodes: on the line between the neighbouring set nodes, lifted above the
+    // swing envelope.
     std::vector<Vec3> node_vel(mot.num_nodes(), Vec3::Zero());
     for (int k = 0; k < mot.num_phases(); ++k) {
       if (mot.phases()[k].constant) continue;
@@ -247,11 +283,12 @@ void SrbdPhaseFormulation::AddVariables() {
       const int n = mot.phases()[k].polys;
       const int a = mot.segments()[s0].node0, b = mot.segments()[s0 + n - 1].node1;
       const double d = std::max(fp.durations[k], 1e-3);
+      const Terrain& ground = m.SwingTerrain();
       for (int j = 1; j < n; ++j) {
         const double s = static_cast<double>(j) / n;
         Vec3 q = (1 - s) * node_pos[a] + s * node_pos[b];
         const double lift = 0.1 * std::sin(M_PI * s);
-        q.z() = std::max({node_pos[a].z(), node_pos[b].z(), terrain_.Height(q.x(), q.y())}) + lift;
+        q.z() = std::max({node_pos[a].z(), node_pos[b].z(), ground.Height(q.x(), q.y())}) + lift;
         node_pos[a + j] = q;
         node_vel[a + j] = (node_pos[b] - node_pos[a]) / d;
         node_vel[a + j].z() = 0;

@@ -4,6 +4,7 @@
 #include "formulations/srbd_phase/srbd_model.h"
 #include "nlp/nlp.h"
 #include "output/trajectory.h"
+#include "terrain/terrain.h"
 
 namespace towr {
 
@@ -20,6 +21,10 @@ class SrbdPhaseFormulation {
     /// swing velocity). Off by default: it slows convergence and forbids swings that go up
     /// before they go forward, which edges need.
     bool swing_shape = false;
+    /// Swinging feet stay above a smooth upper envelope of the terrain (EnvelopeTerrain)
+    /// instead of the terrain itself: steps and edges become smooth ramps with informative
+    /// gradients. Stance feet always stand on the terrain itself.
+    bool swing_envelope = true;
   };
 
   SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
@@ -41,6 +46,7 @@ class SrbdPhaseFormulation {
   const Problem& problem_;
   const Terrain& terrain_;
   Options options_;
+  std::unique_ptr<Terrain> envelope_;
   std::unique_ptr<SrbdModel> model_;
   Nlp nlp_;
 };

@@ -1,0 +1,114 @@
+#include "terrain/terrain_envelope.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace towr {
+namespace {
+
+/// Uniform cubic B-spline basis at u in [0, 1) and its first two derivatives (per cell).
+void Basis(double u, double b[4], double db[4], double ddb[4]) {
+  const double u2 = u * u, u3 = u2 * u, v = 1 - u;
+  b[0] = v * v * v / 6;
+  b[1] = (3 * u3 - 6 * u2 + 4) / 6;
+  b[2] = (-3 * u3 + 3 * u2 + 3 * u + 1) / 6;
+  b[3] = u3 / 6;
+  db[0] = -v * v / 2;
+  db[1] = (9 * u2 - 12 * u) / 6;
+  db[2] = (-9 * u2 + 6 * u + 3) / 6;
+  db[3] = u2 / 2;
+  ddb[0] = v;
+  ddb[1] = 3 * u - 2;
+  ddb[2] = -3 * u + 1;
+  ddb[3] = u;
+}
+
+/// Separable sliding-window filter over a square of half-width k cells (max or mean),
+/// clamped at the borders.
+std::vector<double> Filter(const std::vector<double>& a, int nx, int ny, int k, bool max) {
+  std::vector<double> tmp(a.size()), out(a.size());
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      double acc = max ? -INFINITY : 0;
+      int n = 0;
+      for (int q = std::max(0, i - k); q <= std::min(nx - 1, i + k); ++q, ++n) {
+        const double v = a[static_cast<size_t>(j) * nx + q];
+        acc = max ? std::max(acc, v) : acc + v;
+      }
+      tmp[static_cast<size_t>(j) * nx + i] = max ? acc : acc / n;
+    }
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      double acc = max ? -INFINITY : 0;
+      int n = 0;
+      for (int q = std::max(0, j - k); q <= std::min(ny - 1, j + k); ++q, ++n) {
+        const double v = tmp[static_cast<size_t>(q) * nx + i];
+        acc = max ? std::max(acc, v) : acc + v;
+      }
+      out[static_cast<size_t>(j) * nx + i] = max ? acc : acc / n;
+    }
+  return out;
+}
+
+}  // namespace
+
+EnvelopeTerrain::EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen::Vector2d hi,
+                                 double resolution, double dilation, double smoothing)
+    : Terrain(base.friction()), base_(base), res_(resolution) {
+  const int kd = std::max(0, static_cast<int>(std::ceil(dilation / res_ - 1e-9)));
+  const int ks = std::max(0, static_cast<int>(std::floor(smoothing / res_ + 1e-9)));
+  const int margin = kd + ks + 3;
+  origin_ = lo - margin * res_ * Eigen::Vector2d::Ones();
+  nx_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / res_)) + 2 * margin + 1;
+  ny_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / res_)) + 2 * margin + 1;
+  std::vector<double> h(static_cast<size_t>(nx_) * ny_);
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i)
+      h[static_cast<size_t>(j) * nx_ + i] =
+          base_.Height(origin_.x() + i * res_, origin_.y() + j * res_);
+  c_ = Filter(Filter(h, nx_, ny_, kd, true), nx_, ny_, ks, false);
+}
+
+bool EnvelopeTerrain::Eval(double x, double y, double* h, Eigen::Vector2d* g,
+                           Eigen::Matrix2d* H) const {
+  // The spline value at control point (i, j) sits at origin + (i, j) res; cell (i, j) spans
+  // control points i-1..i+2.
+  const double fx = (x - origin_.x()) / res_, fy = (y - origin_.y()) / res_;
+  const int i = static_cast<int>(std::floor(fx)), j = static_cast<int>(std::floor(fy));
+  if (i < 1 || j < 1 || i + 2 >= nx_ || j + 2 >= ny_) return false;
+  double bx[4], dbx[4], ddbx[4], by[4], dby[4], ddby[4];
+  Basis(fx - i, bx, dbx, ddbx);
+  Basis(fy - j, by, dby, ddby);
+  double v = 0, vx = 0, vy = 0, vxx = 0, vxy = 0, vyy = 0;
+  for (int b = 0; b < 4; ++b)
+    for (int a = 0; a < 4; ++a) {
+      const double c = C(i - 1 + a, j - 1 + b);
+      v += c * bx[a] * by[b];
+      vx += c * dbx[a] * by[b];
+      vy += c * bx[a] * dby[b];
+      vxx += c * ddbx[a] * by[b];
+      vxy += c * dbx[a] * dby[b];
+      vyy += c * bx[a] * ddby[b];
+    }
+  if (h) *h = v;
+  if (g) *g = Eigen::Vector2d(vx, vy) / res_;
+  if (H) *H << vxx / (res_ * res_), vxy / (res_ * res_), vxy / (res_ * res_), vyy / (res_ * res_);
+  return true;
+}
+
+double EnvelopeTerrain::Height(double x, double y) const {
+  double h;
+  return Eval(x, y, &h, nullptr, nullptr) ? h : base_.Height(x, y);
+}
+
+Eigen::Vector2d EnvelopeTerrain::Gradient(double x, double y) const {
+  Eigen::Vector2d g;
+  return Eval(x, y, nullptr, &g, nullptr) ? g : base_.Gradient(x, y);
+}
+
+Eigen::Matrix2d EnvelopeTerrain::Hessian(double x, double y) const {
+  Eigen::Matrix2d H;
+  return Eval(x, y, nullptr, nullptr, &H) ? H : base_.Hessian(x, y);
+}
+
+}  // namespace towr
