@@ -38,7 +38,9 @@ Eigen::VectorXd RandomPoint(const Nlp& nlp, unsigned seed) {
 
 /// Every optional constraint set on, so all of them are checked.
 const SrbdPhaseFormulation::Options kAllConstraints{/*swing_clearance=*/true,
-                                                    /*swing_shape=*/true};
+                                                    /*swing_shape=*/true,
+                                                    /*swing_envelope=*/true,
+                                                    /*swing_ends=*/true};
 
 class SrbdJacobianTest : public ::testing::TestWithParam<Case> {};
 
@@ -60,7 +62,7 @@ TEST(SrbdJacobianCoverage, AllOptionalConstraintSetsAreChecked) {
   std::vector<std::string> names;
   for (const auto& c : setup.formulation->nlp().constraints()) names.push_back(c->name());
   for (const char* n : {"dynamics", "base_acceleration_continuity", "range_of_motion", "terrain",
-                        "swing_clearance", "force", "swing", "total_duration"})
+                        "swing_clearance", "swing_ends", "force", "swing", "total_duration"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 

@@ -53,15 +53,13 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // Stage 1 without the swing-clearance rows: they make the feasible set of a swing over an
   // edge narrow and kinked, which traps Ipopt far from a motion. Stage 2 adds them and starts
   // from the stage-1 plan; it is skipped when that plan already clears the terrain.
-  SrbdPhaseFormulation relaxed(p, *terrain, schedule,
-                               {/*swing_clearance=*/false, /*swing_shape=*/false,
-                                /*swing_envelope=*/false});
+  SrbdPhaseFormulation::Options relaxed_options;
+  relaxed_options.swing_clearance = false;
+  SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);
   const SolverResult first = solve(relaxed.nlp());
-  // The swing envelope (EnvelopeTerrain) is not used yet: measured, it did not make any
-  // benchmark converge and it changes the anymal_slope plan (docs/formulation-srbd-phase.md).
-  SrbdPhaseFormulation full(p, *terrain, schedule,
-                            {/*swing_clearance=*/true, /*swing_shape=*/false,
-                             /*swing_envelope=*/false});
+  // Default options: no swing envelope and no swing-ends rows yet; measured, neither makes
+  // the benchmark set better as a whole (docs/formulation-srbd-phase.md).
+  SrbdPhaseFormulation full(p, *terrain, schedule, SrbdPhaseFormulation::Options{});
   full.nlp().SetInitialGuess(first.x);
   result.solver = first;
   if (!first.converged || full.nlp().MaxViolation(first.x) > opt.constr_viol_tol) {

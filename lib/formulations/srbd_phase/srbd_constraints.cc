@@ -444,6 +444,105 @@ class SwingClearanceConstraint : public ConstraintSet {
 };
 
 // ---------------------------------------------------------------------------------------
+class SwingEndsConstraint : public ConstraintSet {
+ public:
+  explicit SwingEndsConstraint(const SrbdModel& m) : ConstraintSet("swing_ends", 0), m_(m) {
+    for (int i = 0; i < m.num_feet(); ++i) {
+      const auto& spline = m.motion[i];
+      const auto& segs = spline.segments();
+      for (int s = 0; s < static_cast<int>(segs.size()); ++s) {
+        if (segs[s].constant) continue;
+        // First piece of a swing after a stance: lift-off; last piece before one: touch-down.
+        if (segs[s].index == 0 && spline.NodeIsConstant(segs[s].node0))
+          rows_.push_back({i, s, segs[s].node0, false});
+        if (segs[s].index == segs[s].count - 1 && spline.NodeIsConstant(segs[s].node1))
+          rows_.push_back({i, s, segs[s].node1, true});
+      }
+    }
+    set_rows(static_cast<int>(rows_.size()));
+  }
+
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    lo.setZero();
+    hi.setConstant(kInf);
+  }
+
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      const End e = Compute(x, rows_[r], false);
+      g[r] = e.n.dot(e.acc);
+    }
+  }
+
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      const Row& row = rows_[r];
+      const auto& spline = m_.motion[row.foot];
+      const auto& seg = spline.segments()[row.segment];
+      const End e = Compute(x, row, true);
+      const int nodes[2] = {seg.node0, seg.node1};
+      for (int q = 0; q < 2; ++q) {
+        const auto& node = spline.nodes()[nodes[q]];
+        Vec3 w_pos = e.w[2 * q] * e.n;
+        if (nodes[q] == row.stance_node) {  // the normal moves with the stance foot (x, y)
+          const Eigen::Vector2d dn = e.Jn.transpose() * e.acc;
+          w_pos.x() += dn.x();
+          w_pos.y() += dn.y();
+        }
+        for (int d = 0; d < 3; ++d) jac.Add(r, node.pos_var + d, w_pos[d]);
+        if (node.vel_var >= 0)
+          for (int d = 0; d < 3; ++d) jac.Add(r, node.vel_var + d, e.w[2 * q + 1] * e.n[d]);
+      }
+      for (int m = 0; m < spline.num_duration_vars(); ++m)
+        jac.Add(r, spline.duration_vars()[m], e.n.dot(e.dacc_dT) * e.d_T[m]);
+    }
+  }
+
+ private:
+  struct Row {
+    int foot, segment, stance_node;
+    bool touchdown;
+  };
+  struct End {
+    Vec3 acc, dacc_dT, n;
+    Eigen::Matrix<double, 3, 2> Jn;
+    double w[4];
+    std::vector<double> d_T;
+  };
+
+  End Compute(const Eigen::VectorXd& x, const Row& row, bool with_jac) const {
+    const auto& spline = m_.motion[row.foot];
+    const auto& seg = spline.segments()[row.segment];
+    std::vector<double> dur;
+    spline.Durations(x, dur);
+    End e;
+    e.d_T.resize(spline.num_duration_vars());
+    std::vector<double> d_t0(spline.num_duration_vars());
+    double t0, T;
+    spline.SegmentTiming(dur, row.segment, t0, T, d_t0.data(), e.d_T.data());
+    const double tau = row.touchdown ? T : 0.0;
+    const HermiteWeights h = ComputeHermiteWeights(tau, T);
+    const Vec3 q[4] = {spline.NodePos(x, seg.node0), spline.NodeVel(x, seg.node0),
+                       spline.NodePos(x, seg.node1), spline.NodeVel(x, seg.node1)};
+    e.acc.setZero();
+    e.dacc_dT.setZero();
+    for (int j = 0; j < 4; ++j) {
+      e.w[j] = h.w[2][j];
+      e.acc += h.w[2][j] * q[j];
+      // tau = T at touch-down moves with T: total derivative adds the jerk.
+      if (with_jac) e.dacc_dT += (h.dT[2][j] + (row.touchdown ? h.w[3][j] : 0.0)) * q[j];
+    }
+    const Vec3 p = spline.NodePos(x, row.stance_node);
+    e.n = m_.terrain.Normal(p.x(), p.y());
+    if (with_jac) e.Jn = m_.terrain.NormalJacobian(p.x(), p.y());
+    return e;
+  }
+
+  const SrbdModel& m_;
+  std::vector<Row> rows_;
+};
+
+// ---------------------------------------------------------------------------------------
 class ForceConstraint : public ConstraintSet {
  public:
   explicit ForceConstraint(const SrbdModel& m) : ConstraintSet("force", 0), m_(m) {
@@ -689,6 +788,9 @@ std::unique_ptr<ConstraintSet> MakeTerrainConstraint(const SrbdModel& m) {
 std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(const SrbdModel& m, int samples,
                                                             double clearance) {
   return std::make_unique<SwingClearanceConstraint>(m, samples, clearance);
+}
+std::unique_ptr<ConstraintSet> MakeSwingEndsConstraint(const SrbdModel& m) {
+  return std::make_unique<SwingEndsConstraint>(m);
 }
 std::unique_ptr<ConstraintSet> MakeForceConstraint(const SrbdModel& m) {
   return std::make_unique<ForceConstraint>(m);

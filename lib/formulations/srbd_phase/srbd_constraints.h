@@ -30,6 +30,13 @@ std::unique_ptr<ConstraintSet> MakeTerrainConstraint(const SrbdModel& m);
 std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(const SrbdModel& m, int samples,
                                                             double clearance);
 
+/// Feet leave and reach the ground from outside: at lift-off and touch-down of every swing
+/// (velocity zero there), the foot acceleration points out of the terrain,
+///   n(p_stance) . p''(lift-off) >= 0,  n(p_stance) . p''(touch-down) >= 0   [m/s^2],
+/// the limit of the clearance condition at the swing's ends (where sampled clearance cannot
+/// see a foot that starts on a steep flank and moves into the ground).
+std::unique_ptr<ConstraintSet> MakeSwingEndsConstraint(const SrbdModel& m);
+
 /// Unilateral force, normal-force limit and friction pyramid (5.8, 5.9) on every free force
 /// node and on the inner Bezier control points of every stance force piece. By the convex
 /// hull property the whole cubic force piece then stays in the (convex) pyramid [N].

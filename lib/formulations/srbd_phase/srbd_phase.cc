@@ -390,6 +390,7 @@ void SrbdPhaseFormulation::AddConstraints() {
   nlp_.AddConstraint(MakeRangeOfMotionConstraint(m, Grid(m.horizon, disc.dt_range_of_motion)));
   nlp_.AddConstraint(MakeTerrainConstraint(m));
   if (options_.swing_clearance) nlp_.AddConstraint(MakeSwingClearanceConstraint(m, 3, 0.0));
+  if (options_.swing_ends) nlp_.AddConstraint(MakeSwingEndsConstraint(m));
   nlp_.AddConstraint(MakeForceConstraint(m));
   if (options_.swing_shape) nlp_.AddConstraint(MakeSwingConstraint(m));
   if (problem_.gait.optimize_timing) nlp_.AddConstraint(MakeTotalDurationConstraint(m));

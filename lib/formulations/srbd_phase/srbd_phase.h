@@ -13,7 +13,8 @@ namespace towr {
 /// sampled trajectory.
 class SrbdPhaseFormulation {
  public:
-  /// Which constraint sets to build.
+  /// Which constraint sets to build. The defaults are what the planner uses (docs explain
+  /// the measurements behind each choice); the Jacobian tests switch everything on.
   struct Options {
     /// Keep swinging feet above the terrain between the nodes (swing_clearance).
     bool swing_clearance = true;
@@ -24,7 +25,11 @@ class SrbdPhaseFormulation {
     /// Swinging feet stay above a smooth upper envelope of the terrain (EnvelopeTerrain)
     /// instead of the terrain itself: steps and edges become smooth ramps with informative
     /// gradients. Stance feet always stand on the terrain itself.
-    bool swing_envelope = true;
+    bool swing_envelope = false;
+    /// Lift-off and touch-down accelerations point out of the terrain (swing_ends). Off in
+    /// the planner for now: it lets anymal_block converge (199 iterations, 6 cm penetration
+    /// left) but pushes anymal_slope's angular residual over the limit (3.68 rad/s^2).
+    bool swing_ends = false;
   };
 
   SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
