@@ -152,6 +152,48 @@ void PhaseSpline::Evaluate(const Eigen::VectorXd& x, double t, Eval& e) const {
   }
 }
 
+void PhaseSpline::EvaluatePiece(const Eigen::VectorXd& x, int s, double fraction,
+                                PieceEval& e) const {
+  const Segment& seg = segments_[s];
+  thread_local std::vector<double> d, d_t0;
+  Durations(x, d);
+  const int nd = num_duration_vars();
+  d_t0.resize(nd);
+  e.T_dur.resize(nd);
+  double t0, T;
+  SegmentTiming(d, s, t0, T, d_t0.data(), e.T_dur.data());
+  const HermiteWeights h = ComputeHermiteWeights(fraction * T, T);
+  const Eigen::Vector3d q[4] = {NodePos(x, seg.node0), NodeVel(x, seg.node0),
+                                NodePos(x, seg.node1), NodeVel(x, seg.node1)};
+  for (int o = 0; o < 3; ++o) {
+    e.value[o].setZero();
+    e.d_T[o].setZero();
+    for (int j = 0; j < 4; ++j) {
+      e.w[o][j] = h.w[o][j];
+      e.value[o] += h.w[o][j] * q[j];
+      e.d_T[o] += (h.dT[o][j] + fraction * h.w[o + 1][j]) * q[j];
+    }
+  }
+}
+
+void PhaseSpline::EmitPieceRow(JacobianWriter& jac, int row, int s, const PieceEval& e,
+                               int order, const Eigen::Vector3d& dir, int extra_node,
+                               const Eigen::Vector3d& extra_pos) const {
+  const Segment& seg = segments_[s];
+  const int nodes[2] = {seg.node0, seg.node1};
+  for (int q = 0; q < 2; ++q) {
+    const Node& node = nodes_[nodes[q]];
+    Eigen::Vector3d w_pos = e.w[order][2 * q] * dir;
+    if (nodes[q] == extra_node) w_pos += extra_pos;
+    if (node.pos_var >= 0)
+      for (int d = 0; d < 3; ++d) jac.Add(row, node.pos_var + d, w_pos[d]);
+    if (node.vel_var >= 0)
+      for (int d = 0; d < 3; ++d) jac.Add(row, node.vel_var + d, e.w[order][2 * q + 1] * dir[d]);
+  }
+  const double along = dir.dot(e.d_T[order]);
+  for (int m = 0; m < num_duration_vars(); ++m) jac.Add(row, dur_vars_[m], along * e.T_dur[m]);
+}
+
 std::vector<int> PhaseSpline::PossibleNodes(double t) const {
   t = std::clamp(t, 0.0, horizon_);
   const int K = num_phases();

@@ -79,6 +79,22 @@ class PhaseSpline {
   Eigen::Vector3d NodePos(const Eigen::VectorXd& x, int n) const;
   Eigen::Vector3d NodeVel(const Eigen::VectorXd& x, int n) const;
 
+  /// One cubic piece evaluated at the local time tau = fraction * T (T its duration), so the
+  /// point moves with the piece when durations change.
+  struct PieceEval {
+    Eigen::Vector3d value[3];  ///< position, velocity, acceleration at tau
+    double w[3][4] = {};       ///< weights of (x0, v0, x1, v1) for each derivative order
+    Eigen::Vector3d d_T[3];    ///< total derivative of value[k] w.r.t. T (tau = fraction T)
+    std::vector<double> T_dur; ///< dT / d duration variable m
+  };
+  /// Evaluates non-constant segment s at `fraction` in [0, 1].
+  void EvaluatePiece(const Eigen::VectorXd& x, int s, double fraction, PieceEval& e) const;
+  /// Emits one Jacobian row d/dx of dir . value[order] of a PieceEval; `extra_node` gets
+  /// `extra_pos` added to its position entries (e.g. a normal that moves with a node).
+  void EmitPieceRow(JacobianWriter& jac, int row, int s, const PieceEval& e, int order,
+                    const Eigen::Vector3d& dir, int extra_node = -1,
+                    const Eigen::Vector3d& extra_pos = Eigen::Vector3d::Zero()) const;
+
   /// Nodes that may influence the value at time t for any durations within the bounds.
   std::vector<int> PossibleNodes(double t) const;
 

@@ -376,30 +376,22 @@ class SwingClearanceConstraint : public ConstraintSet {
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    PhaseSpline::PieceEval e;
     for (size_t r = 0; r < rows_.size(); ++r) {
-      Point pt = Compute(x, rows_[r], false);
-      g[r] = pt.p.z() - m_.SwingTerrain().Height(pt.p.x(), pt.p.y());
+      m_.motion[rows_[r].foot].EvaluatePiece(x, rows_[r].segment, rows_[r].fraction, e);
+      const Vec3& p = e.value[0];
+      g[r] = p.z() - m_.SwingTerrain().Height(p.x(), p.y());
     }
   }
 
   void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    PhaseSpline::PieceEval e;
     for (size_t r = 0; r < rows_.size(); ++r) {
       const Row& row = rows_[r];
       const auto& spline = m_.motion[row.foot];
-      const auto& seg = spline.segments()[row.segment];
-      Point pt = Compute(x, row, true);
-      const Eigen::Vector2d grad = m_.SwingTerrain().Gradient(pt.p.x(), pt.p.y());
-      const Vec3 dg_dp(-grad.x(), -grad.y(), 1.0);
-      const int nodes[2] = {seg.node0, seg.node1};
-      for (int q = 0; q < 2; ++q) {
-        const auto& node = spline.nodes()[nodes[q]];
-        if (node.pos_var >= 0)
-          for (int d = 0; d < 3; ++d) jac.Add(r, node.pos_var + d, dg_dp[d] * pt.w[2 * q]);
-        if (node.vel_var >= 0)
-          for (int d = 0; d < 3; ++d) jac.Add(r, node.vel_var + d, dg_dp[d] * pt.w[2 * q + 1]);
-      }
-      for (int m = 0; m < spline.num_duration_vars(); ++m)
-        jac.Add(r, spline.duration_vars()[m], dg_dp.dot(pt.dp_dT) * pt.d_T[m]);
+      spline.EvaluatePiece(x, row.segment, row.fraction, e);
+      const Eigen::Vector2d grad = m_.SwingTerrain().Gradient(e.value[0].x(), e.value[0].y());
+      spline.EmitPieceRow(jac, r, row.segment, e, 0, Vec3(-grad.x(), -grad.y(), 1.0));
     }
   }
 
@@ -408,35 +400,6 @@ class SwingClearanceConstraint : public ConstraintSet {
     int foot, segment;
     double fraction;
   };
-  struct Point {
-    Vec3 p, dp_dT;
-    double w[4];
-    std::vector<double> d_T;
-  };
-
-  Point Compute(const Eigen::VectorXd& x, const Row& row, bool with_jac) const {
-    const auto& spline = m_.motion[row.foot];
-    const auto& seg = spline.segments()[row.segment];
-    std::vector<double> dur;
-    spline.Durations(x, dur);
-    Point pt;
-    pt.d_T.resize(spline.num_duration_vars());
-    std::vector<double> d_t0(spline.num_duration_vars());
-    double t0, T;
-    spline.SegmentTiming(dur, row.segment, t0, T, d_t0.data(), pt.d_T.data());
-    const double tau = row.fraction * T;
-    const HermiteWeights h = ComputeHermiteWeights(tau, T);
-    const Vec3 q[4] = {spline.NodePos(x, seg.node0), spline.NodeVel(x, seg.node0),
-                       spline.NodePos(x, seg.node1), spline.NodeVel(x, seg.node1)};
-    pt.p.setZero();
-    pt.dp_dT.setZero();
-    for (int j = 0; j < 4; ++j) {
-      pt.w[j] = h.w[0][j];
-      pt.p += h.w[0][j] * q[j];
-      if (with_jac) pt.dp_dT += (h.dT[0][j] + row.fraction * h.w[1][j]) * q[j];
-    }
-    return pt;
-  }
 
   const SrbdModel& m_;
   double clearance_;
@@ -468,33 +431,27 @@ class SwingEndsConstraint : public ConstraintSet {
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    PhaseSpline::PieceEval e;
     for (size_t r = 0; r < rows_.size(); ++r) {
-      const End e = Compute(x, rows_[r], false);
-      g[r] = e.n.dot(e.acc);
+      const Row& row = rows_[r];
+      const auto& spline = m_.motion[row.foot];
+      spline.EvaluatePiece(x, row.segment, row.touchdown ? 1.0 : 0.0, e);
+      const Vec3 p = spline.NodePos(x, row.stance_node);
+      g[r] = m_.terrain.Normal(p.x(), p.y()).dot(e.value[2]);
     }
   }
 
   void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    PhaseSpline::PieceEval e;
     for (size_t r = 0; r < rows_.size(); ++r) {
       const Row& row = rows_[r];
       const auto& spline = m_.motion[row.foot];
-      const auto& seg = spline.segments()[row.segment];
-      const End e = Compute(x, row, true);
-      const int nodes[2] = {seg.node0, seg.node1};
-      for (int q = 0; q < 2; ++q) {
-        const auto& node = spline.nodes()[nodes[q]];
-        Vec3 w_pos = e.w[2 * q] * e.n;
-        if (nodes[q] == row.stance_node) {  // the normal moves with the stance foot (x, y)
-          const Eigen::Vector2d dn = e.Jn.transpose() * e.acc;
-          w_pos.x() += dn.x();
-          w_pos.y() += dn.y();
-        }
-        for (int d = 0; d < 3; ++d) jac.Add(r, node.pos_var + d, w_pos[d]);
-        if (node.vel_var >= 0)
-          for (int d = 0; d < 3; ++d) jac.Add(r, node.vel_var + d, e.w[2 * q + 1] * e.n[d]);
-      }
-      for (int m = 0; m < spline.num_duration_vars(); ++m)
-        jac.Add(r, spline.duration_vars()[m], e.n.dot(e.dacc_dT) * e.d_T[m]);
+      spline.EvaluatePiece(x, row.segment, row.touchdown ? 1.0 : 0.0, e);
+      const Vec3 p = spline.NodePos(x, row.stance_node);
+      // The normal moves with the stance foot (x, y).
+      const Eigen::Vector2d dn = m_.terrain.NormalJacobian(p.x(), p.y()).transpose() * e.value[2];
+      spline.EmitPieceRow(jac, r, row.segment, e, 2, m_.terrain.Normal(p.x(), p.y()),
+                          row.stance_node, Vec3(dn.x(), dn.y(), 0.0));
     }
   }
 
@@ -503,40 +460,6 @@ class SwingEndsConstraint : public ConstraintSet {
     int foot, segment, stance_node;
     bool touchdown;
   };
-  struct End {
-    Vec3 acc, dacc_dT, n;
-    Eigen::Matrix<double, 3, 2> Jn;
-    double w[4];
-    std::vector<double> d_T;
-  };
-
-  End Compute(const Eigen::VectorXd& x, const Row& row, bool with_jac) const {
-    const auto& spline = m_.motion[row.foot];
-    const auto& seg = spline.segments()[row.segment];
-    std::vector<double> dur;
-    spline.Durations(x, dur);
-    End e;
-    e.d_T.resize(spline.num_duration_vars());
-    std::vector<double> d_t0(spline.num_duration_vars());
-    double t0, T;
-    spline.SegmentTiming(dur, row.segment, t0, T, d_t0.data(), e.d_T.data());
-    const double tau = row.touchdown ? T : 0.0;
-    const HermiteWeights h = ComputeHermiteWeights(tau, T);
-    const Vec3 q[4] = {spline.NodePos(x, seg.node0), spline.NodeVel(x, seg.node0),
-                       spline.NodePos(x, seg.node1), spline.NodeVel(x, seg.node1)};
-    e.acc.setZero();
-    e.dacc_dT.setZero();
-    for (int j = 0; j < 4; ++j) {
-      e.w[j] = h.w[2][j];
-      e.acc += h.w[2][j] * q[j];
-      // tau = T at touch-down moves with T: total derivative adds the jerk.
-      if (with_jac) e.dacc_dT += (h.dT[2][j] + (row.touchdown ? h.w[3][j] : 0.0)) * q[j];
-    }
-    const Vec3 p = spline.NodePos(x, row.stance_node);
-    e.n = m_.terrain.Normal(p.x(), p.y());
-    if (with_jac) e.Jn = m_.terrain.NormalJacobian(p.x(), p.y());
-    return e;
-  }
 
   const SrbdModel& m_;
   std::vector<Row> rows_;
