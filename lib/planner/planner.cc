@@ -62,7 +62,12 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   SrbdPhaseFormulation full(p, *terrain, schedule, SrbdPhaseFormulation::Options{});
   full.nlp().SetInitialGuess(first.x);
   result.solver = first;
-  if (!first.converged || full.nlp().MaxViolation(first.x) > opt.constr_viol_tol) {
+  // Stage 2 runs unless stage 1 already clears the terrain, or used up the time budget (a
+  // solve must end within max_cpu_time).
+  const bool out_of_time = first.status == "Maximum_CpuTime_Exceeded" ||
+                           first.solve_time_s >= p.solver.max_cpu_time;
+  if (!out_of_time &&
+      (!first.converged || full.nlp().MaxViolation(first.x) > opt.constr_viol_tol)) {
     opt.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - first.solve_time_s);
     opt.max_iter = std::max(1, p.solver.max_iter - first.iterations);
     result.solver = solve(full.nlp());
@@ -71,6 +76,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     result.solver.eval_time_s += first.eval_time_s;
   } else {
     result.solver.max_violation = full.nlp().MaxViolation(first.x);
+    // Out of time with swings still in the ground: not a solution of the full problem.
+    if (result.solver.max_violation > opt.constr_viol_tol) result.solver.converged = false;
   }
   SrbdPhaseFormulation& formulation = full;
   result.n_jacobian_nonzeros = formulation.nlp().n_jacobian_nonzeros();
