@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "planner/planner.h"
 #include "problem/problem_loader.h"
 #include "report.h"
 
@@ -26,6 +27,7 @@ Command AddValidateCommand(CLI::App& parent) {
       ->allow_extra_args(false);
   return {sub, [opt] {
             const Problem problem = LoadProblem(opt->problem_path, opt->overrides);
+            CheckPlannable(problem);  // what `solve` would reject before solving
             std::cout << "ok: " << DescribeProblem(problem) << "\n";
             return kExitOk;
           }};

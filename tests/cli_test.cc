@@ -153,6 +153,16 @@ TEST_F(CliTest, ValidateBadOverrideExits2WithLocation) {
   EXPECT_CONTAINS(r.err, "--set:1:");
 }
 
+TEST_F(CliTest, ValidateRejectsWhatSolveCannotDo) {
+  WriteText(dir_ / "ok.yaml", "robot: anymal\n");
+  const CliRun zmp = Run("validate '" + (dir_ / "ok.yaml").string() + "' --set formulation=zmp_vertex");
+  EXPECT_EQ(zmp.exit_code, 2);
+  EXPECT_CONTAINS(zmp.err, "formulation: 'zmp_vertex' is not implemented yet");
+  const CliRun exact = Run("validate '" + (dir_ / "ok.yaml").string() + "' --set solver.hessian=exact");
+  EXPECT_EQ(exact.exit_code, 2);
+  EXPECT_CONTAINS(exact.err, "solver.hessian");
+}
+
 TEST_F(CliTest, ValidateMissingFileExits2) {
   const CliRun r = Run("validate '" + (dir_ / "nope.yaml").string() + "'");
   EXPECT_EQ(r.exit_code, 2);

@@ -17,23 +17,31 @@ VerifyReport VerifyPlan(const Problem& problem, const Trajectory& trajectory) {
   return Verify(problem, *terrain, trajectory);
 }
 
+void CheckPlannable(const Problem& problem) {
+  if (problem.formulation != Formulation::kSrbdPhase)
+    throw InputError(problem.source_file, 0, 0, "formulation",
+                     "'" + FormulationName(problem.formulation) +
+                         "' is not implemented yet in this version (only srbd_phase)");
+  try {
+    MakeTerrain(problem.terrain);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(problem.source_file, 0, 0, "terrain", e.what());
+  }
+  ResolveSchedule(problem);
+  if (problem.solver.hessian != "limited-memory")
+    throw InputError(problem.source_file, 0, 0, "solver.hessian",
+                     "only 'limited-memory' is available in this version, got '" +
+                         problem.solver.hessian + "'");
+}
+
 PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
+  CheckPlannable(input);
   PlanResult result;
   result.problem = input;
   Problem& p = result.problem;
-  std::unique_ptr<Terrain> terrain;
-  try {
-    terrain = MakeTerrain(p.terrain);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(p.source_file, 0, 0, "terrain", e.what());
-  }
+  const std::unique_ptr<Terrain> terrain = MakeTerrain(p.terrain);  // checked above
   ResolveNominal(p, *terrain);
   const ContactSchedule schedule = ResolveSchedule(p);
-
-  if (p.formulation != Formulation::kSrbdPhase)
-    throw InputError(p.source_file, 0, 0, "formulation",
-                     "'" + FormulationName(p.formulation) +
-                         "' is not implemented yet in this version (only srbd_phase)");
 
   SolverOptions opt;
   opt.max_iter = p.solver.max_iter;

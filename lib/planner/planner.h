@@ -19,6 +19,10 @@ struct PlanResult {
   int n_jacobian_nonzeros = 0;
 };
 
+/// Checks what Plan() would reject before solving: the formulation must be implemented and
+/// the terrain buildable; the gait must resolve. Throws InputError otherwise.
+void CheckPlannable(const Problem& problem);
+
 /// Resolves, transcribes and solves a problem, then samples and verifies the plan.
 /// Throws InputError for a task that cannot be set up (e.g. unsupported formulation or
 /// solver option) and std::runtime_error for internal failures. A solve that does not
