@@ -41,7 +41,6 @@ void Nlp::Finalize() {
         pattern_cols_[k] >= n_vars_)
       throw std::logic_error("Jacobian entry out of range");
   }
-  value_writer_.values().reserve(pattern_rows_.size());
   finalized_ = true;
 }
 
@@ -95,11 +94,10 @@ void Nlp::Constraints(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) c
 
 void Nlp::JacobianValues(const Eigen::VectorXd& x, double* values) const {
   if (!finalized_) throw std::logic_error("Nlp::JacobianValues before Finalize");
-  value_writer_.Clear();
-  for (const auto& c : constraints_) c->Jacobian(x, value_writer_);
-  if (value_writer_.values().size() != pattern_rows_.size())
+  JacobianWriter writer(values, n_jacobian_nonzeros());
+  for (const auto& c : constraints_) c->Jacobian(x, writer);
+  if (writer.count() != n_jacobian_nonzeros())
     throw std::logic_error("constraint Jacobian changed its number of entries");
-  std::copy(value_writer_.values().begin(), value_writer_.values().end(), values);
 }
 
 double Nlp::MaxViolation(const Eigen::VectorXd& x) const {

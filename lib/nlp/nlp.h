@@ -13,27 +13,33 @@ namespace towr {
 class JacobianWriter {
  public:
   enum class Mode { kStructure, kValues };
+  /// Structure mode: records (row, col) pairs.
   explicit JacobianWriter(Mode mode) : mode_(mode) {}
+  /// Value mode: writes the values in emission order into out[0 .. capacity).
+  JacobianWriter(double* out, int capacity) : mode_(Mode::kValues), out_(out), capacity_(capacity) {}
   /// Emits one entry; `row` is relative to the constraint set, `col` a global variable index.
   void Add(int row, int col, double value) {
     if (mode_ == Mode::kStructure) {
       rows_.push_back(row + row_offset_);
       cols_.push_back(col);
+      return;
     }
-    values_.push_back(value);
+    if (count_ < capacity_) out_[count_] = value;
+    ++count_;
   }
   void set_row_offset(int offset) { row_offset_ = offset; }
-  void Clear() { rows_.clear(); cols_.clear(); values_.clear(); }
   const std::vector<int>& rows() const { return rows_; }
   const std::vector<int>& cols() const { return cols_; }
-  const std::vector<double>& values() const { return values_; }
-  std::vector<double>& values() { return values_; }
+  /// Entries emitted in value mode.
+  int count() const { return count_; }
 
  private:
   Mode mode_;
   int row_offset_ = 0;
   std::vector<int> rows_, cols_;
-  std::vector<double> values_;
+  double* out_ = nullptr;
+  int capacity_ = 0;
+  int count_ = 0;
 };
 
 /// A named block of decision variables with bounds and an initial guess.
@@ -126,7 +132,6 @@ class Nlp {
   int n_vars_ = 0;
   int n_rows_ = 0;
   bool finalized_ = false;
-  mutable JacobianWriter value_writer_{JacobianWriter::Mode::kValues};
 };
 
 }  // namespace towr
