@@ -9,7 +9,9 @@ namespace towr {
 
 /// Receives the non-zeros of a Jacobian row by row. Constraints must emit the same
 /// sequence of (row, col) pairs at every x (the sparsity pattern is fixed once); an entry may
-/// be emitted with value 0. Duplicate (row, col) pairs are summed.
+/// be emitted with value 0. Duplicate (row, col) pairs are summed (Ipopt adds duplicate
+/// triplets in its products and in the triplet-to-CSR conversion of the KKT matrix; e.g. a
+/// foot's motion and force splines share the duration columns of a dynamics row).
 class JacobianWriter {
  public:
   enum class Mode { kStructure, kValues };
