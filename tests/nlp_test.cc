@@ -1,0 +1,83 @@
+// The NLP container and the Ipopt adapter.
+#include <gtest/gtest.h>
+
+#include "nlp/nlp.h"
+#include "nlp/solver.h"
+
+namespace towr {
+namespace {
+
+/// g(x) = 2 x0 + x1 - x0^3 / 10; the x0 derivative is emitted either as one entry or split into
+/// two duplicate entries.
+class CubicConstraint : public ConstraintSet {
+ public:
+  explicit CubicConstraint(bool split) : ConstraintSet("cubic", 1), split_(split) {}
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    lo[0] = hi[0] = 2.0;
+  }
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    g[0] = 2 * x[0] + x[1] - x[0] * x[0] * x[0] / 10;
+  }
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    const double d0 = 2 - 0.3 * x[0] * x[0];
+    if (split_) {
+      jac.Add(0, 0, 0.5 * d0);
+      jac.Add(0, 1, 1.0);
+      jac.Add(0, 0, 0.5 * d0);  // duplicate: must be added to the first
+    } else {
+      jac.Add(0, 0, d0);
+      jac.Add(0, 1, 1.0);
+    }
+  }
+
+ private:
+  bool split_;
+};
+
+std::vector<double> SolveAndRecord(bool split, SolverResult& r) {
+  Nlp nlp;
+  VariableSet v;
+  v.name = "v";
+  v.initial = Eigen::Vector2d(-2, 0);
+  v.lower = Eigen::Vector2d(-10, 0);  // x1 fixed at 0
+  v.upper = Eigen::Vector2d(10, 0);
+  nlp.AddVariables(v);
+  nlp.AddConstraint(std::make_unique<CubicConstraint>(split));
+  nlp.Finalize();
+  std::vector<double> violation;
+  SolverOptions opt;
+  opt.max_iter = 50;
+  r = SolveNlp(nlp, opt, [&](const IterationInfo& info) {
+    violation.push_back(info.constraint_violation);
+  });
+  return violation;
+}
+
+TEST(Nlp, DuplicateJacobianEntriesAreSummedBySolver) {
+  SolverResult merged, split;
+  const std::vector<double> a = SolveAndRecord(false, merged);
+  const std::vector<double> b = SolveAndRecord(true, split);
+  EXPECT_TRUE(merged.converged) << merged.status;
+  EXPECT_TRUE(split.converged) << split.status;
+  // Same derivative, so the same iterates: Ipopt must add the duplicate entries.
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-12 * (1 + a[k])) << k;
+  EXPECT_NEAR(split.x[0], merged.x[0], 1e-9);
+}
+
+TEST(Nlp, SetInitialGuessClipsToBounds) {
+  Nlp nlp;
+  VariableSet v;
+  v.name = "v";
+  v.initial = Eigen::Vector2d(0, 0);
+  v.lower = Eigen::Vector2d(-1, -1);
+  v.upper = Eigen::Vector2d(1, 1);
+  nlp.AddVariables(v);
+  nlp.AddConstraint(std::make_unique<CubicConstraint>(false));
+  nlp.Finalize();
+  nlp.SetInitialGuess(Eigen::Vector2d(5, -0.5));
+  EXPECT_EQ(nlp.InitialGuess(), Eigen::Vector2d(1, -0.5));
+}
+
+}  // namespace
+}  // namespace towr
