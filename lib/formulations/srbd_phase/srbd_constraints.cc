@@ -165,7 +165,17 @@ class BaseAccelerationContinuity : public ConstraintSet {
   explicit BaseAccelerationContinuity(const SrbdModel& m)
       : ConstraintSet("base_acceleration_continuity",
                       6 * (static_cast<int>(m.base_lin.segments().size()) - 1)),
-        m_(m) {}
+        m_(m) {
+    // All base pieces share one fixed duration: the junction weights are constants.
+    const auto& seg = m.base_lin.segments().front();
+    const double T = m.base_lin.phases().front().duration / seg.count;
+    const HermiteWeights hl = ComputeHermiteWeights(T, T);
+    const HermiteWeights hr = ComputeHermiteWeights(0, T);
+    for (int q = 0; q < 4; ++q) {
+      wl_[q] = hl.w[2][q];
+      wr_[q] = hr.w[2][q];
+    }
+  }
 
   void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
     lo.setZero();
@@ -175,9 +185,9 @@ class BaseAccelerationContinuity : public ConstraintSet {
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     const int n = static_cast<int>(m_.base_lin.segments().size()) - 1;
     const PhaseSpline* sp[2] = {&m_.base_lin, &m_.base_ang};
+    const double* wl = wl_;
+    const double* wr = wr_;
     for (int j = 0; j < n; ++j) {
-      double wl[4], wr[4];
-      Weights(j, wl, wr);
       for (int b = 0; b < 2; ++b) {
         const Vec3 a_left = wl[0] * sp[b]->NodePos(x, j) + wl[1] * sp[b]->NodeVel(x, j) +
                             wl[2] * sp[b]->NodePos(x, j + 1) + wl[3] * sp[b]->NodeVel(x, j + 1);
@@ -191,12 +201,10 @@ class BaseAccelerationContinuity : public ConstraintSet {
   void Jacobian(const Eigen::VectorXd&, JacobianWriter& jac) const override {
     const int n = static_cast<int>(m_.base_lin.segments().size()) - 1;
     const PhaseSpline* sp[2] = {&m_.base_lin, &m_.base_ang};
+    // Coefficients for nodes j, j+1, j+2 (pos, vel).
+    const double cp[3] = {wl_[0], wl_[2] - wr_[0], -wr_[2]};
+    const double cv[3] = {wl_[1], wl_[3] - wr_[1], -wr_[3]};
     for (int j = 0; j < n; ++j) {
-      double wl[4], wr[4];
-      Weights(j, wl, wr);
-      // coefficients for nodes j, j+1, j+2 (pos, vel)
-      const double cp[3] = {wl[0], wl[2] - wr[0], -wr[2]};
-      const double cv[3] = {wl[1], wl[3] - wr[1], -wr[3]};
       for (int b = 0; b < 2; ++b) {
         for (int d = 0; d < 3; ++d) {
           const int row = 6 * j + 3 * b + d;
@@ -211,18 +219,7 @@ class BaseAccelerationContinuity : public ConstraintSet {
   }
 
  private:
-  void Weights(int j, double* wl, double* wr) const {
-    const auto& segs = m_.base_lin.segments();
-    std::vector<double> d;
-    m_.base_lin.Durations(Eigen::VectorXd(), d);
-    const double T = d[0] / segs[j].count;
-    const HermiteWeights hl = ComputeHermiteWeights(T, T);
-    const HermiteWeights hr = ComputeHermiteWeights(0, T);
-    for (int q = 0; q < 4; ++q) {
-      wl[q] = hl.w[2][q];
-      wr[q] = hr.w[2][q];
-    }
-  }
+  double wl_[4], wr_[4];  ///< acceleration weights at the end / start of a piece
   const SrbdModel& m_;
 };
 
@@ -253,15 +250,16 @@ class RangeOfMotionConstraint : public ConstraintSet {
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     auto lin = m_.base_lin.MakeEval(), ang = m_.base_ang.MakeEval();
+    std::vector<PhaseSpline::Eval> mot;
+    for (int i = 0; i < m_.num_feet(); ++i) mot.push_back(m_.motion[i].MakeEval());
     int row = 0;
     for (size_t k = 0; k < times_.size(); ++k) {
       m_.base_lin.Evaluate(x, times_[k], lin);
       m_.base_ang.Evaluate(x, times_[k], ang);
       const EulerZyx eu(ang.value[0]);
       for (int i = 0; i < m_.num_feet(); ++i) {
-        auto mot = m_.motion[i].MakeEval();
-        m_.motion[i].Evaluate(x, times_[k], mot);
-        g.segment<3>(row) = eu.R.transpose() * (mot.value[0] - lin.value[0]) -
+        m_.motion[i].Evaluate(x, times_[k], mot[i]);
+        g.segment<3>(row) = eu.R.transpose() * (mot[i].value[0] - lin.value[0]) -
                             m_.robot.feet[i].nominal_B;
         row += 3;
       }
@@ -498,8 +496,10 @@ class ForceConstraint : public ConstraintSet {
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    Scratch sc;
+    Point pt;
     for (size_t k = 0; k < points_.size(); ++k) {
-      const Point pt = Compute(x, points_[k]);
+      Compute(x, points_[k], sc, pt);
       const double mu = m_.terrain.friction();
       const double fn = pt.f.dot(pt.n);
       g[5 * k] = fn;
@@ -512,9 +512,11 @@ class ForceConstraint : public ConstraintSet {
 
   void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
     const double mu = m_.terrain.friction();
+    Scratch sc;
+    Point pt;
     for (size_t k = 0; k < points_.size(); ++k) {
       const PointRef& ref = points_[k];
-      const Point pt = Compute(x, ref);
+      Compute(x, ref, sc, pt);
       const auto& spline = m_.force[ref.foot];
       const auto& seg = spline.segments()[ref.segment];
       const Vec3 p = m_.motion[ref.foot].NodePos(x, ref.stance_node);
@@ -557,16 +559,23 @@ class ForceConstraint : public ConstraintSet {
     std::vector<double> d_T;
   };
 
-  Point Compute(const Eigen::VectorXd& x, const PointRef& ref) const {
+  /// Per-call buffers: the phase durations of the foot last seen and timing derivatives.
+  struct Scratch {
+    int foot = -1;
+    std::vector<double> dur, d_t0;
+  };
+
+  void Compute(const Eigen::VectorXd& x, const PointRef& ref, Scratch& sc, Point& pt) const {
     const auto& spline = m_.force[ref.foot];
     const auto& seg = spline.segments()[ref.segment];
-    std::vector<double> dur;
-    spline.Durations(x, dur);
-    Point pt;
+    if (sc.foot != ref.foot) {  // points are grouped by foot
+      spline.Durations(x, sc.dur);
+      sc.foot = ref.foot;
+    }
     pt.d_T.resize(spline.num_duration_vars());
-    std::vector<double> d_t0(spline.num_duration_vars());
+    sc.d_t0.resize(spline.num_duration_vars());
     double t0, T;
-    spline.SegmentTiming(dur, ref.segment, t0, T, d_t0.data(), pt.d_T.data());
+    spline.SegmentTiming(sc.dur, ref.segment, t0, T, sc.d_t0.data(), pt.d_T.data());
     const BezierWeights bw = ComputeBezierWeights(T);
     const Vec3 q[4] = {spline.NodePos(x, seg.node0), spline.NodeVel(x, seg.node0),
                        spline.NodePos(x, seg.node1), spline.NodeVel(x, seg.node1)};
@@ -581,7 +590,6 @@ class ForceConstraint : public ConstraintSet {
     pt.n = m_.terrain.Normal(p.x(), p.y());
     pt.t1 = m_.terrain.TangentX(p.x(), p.y());
     pt.t2 = m_.terrain.TangentY(p.x(), p.y());
-    return pt;
   }
 
   const SrbdModel& m_;
