@@ -25,6 +25,9 @@ Command AddSolveCommand(CLI::App& parent);
 Command AddValidateCommand(CLI::App& parent);
 Command AddListCommand(CLI::App& parent);
 Command AddVerifyCommand(CLI::App& parent);
+Command AddBatchCommand(CLI::App& parent);    // cmd_batch.cc
+Command AddRenderCommand(CLI::App& parent);   // cmd_render.cc
+Command AddCompareCommand(CLI::App& parent);  // cmd_compare.cc
 /// A subcommand of SPEC §3 that is not implemented yet: listed by --help, running it
 /// prints "towr-cli <name>: not available in this version yet" and returns kExitBadInput.
 Command AddUnavailableCommand(CLI::App& parent, const std::string& name,

@@ -30,13 +30,10 @@ int Run(int argc, char** argv) {
 
   std::vector<Command> commands;
   commands.push_back(AddSolveCommand(app));
-  commands.push_back(AddUnavailableCommand(app, "batch", "PROBLEM.yaml... [-j N] [-o DIR]",
-                                           "Solve many problems, one summary table"));
-  commands.push_back(AddUnavailableCommand(app, "render", "DIR [--video] [--frames]",
-                                           "(Re)render a solved result directory"));
+  commands.push_back(AddBatchCommand(app));
+  commands.push_back(AddRenderCommand(app));
   commands.push_back(AddVerifyCommand(app));
-  commands.push_back(AddUnavailableCommand(app, "compare", "DIR GOLDEN_DIR [--atol A] [--rtol R]",
-                                           "Compare a result with a golden directory"));
+  commands.push_back(AddCompareCommand(app));
   commands.push_back(AddValidateCommand(app));
   commands.push_back(AddListCommand(app));
 

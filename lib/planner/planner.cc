@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "formulations/srbd_phase/srbd_phase.h"
+#include "planner/formulation_plans.h"
 #include "problem/input_error.h"
 #include "version.h"
 
@@ -17,11 +18,34 @@ VerifyReport VerifyPlan(const Problem& problem, const Trajectory& trajectory) {
   return Verify(problem, *terrain, trajectory);
 }
 
+void FillSummary(PlanResult& result, int n_variables, int n_constraints) {
+  SolveSummary& s = result.summary;
+  s.status = result.solver.status;
+  s.converged = result.solver.converged;
+  s.iterations = result.solver.iterations;
+  s.objective = result.solver.objective;
+  s.solve_time_s = result.solver.solve_time_s;
+  s.n_variables = n_variables;
+  s.n_constraints = n_constraints;
+  s.max_constraint_violation = result.solver.max_violation;
+  s.formulation = FormulationName(result.problem.formulation);
+  s.robot = result.problem.robot.name;
+  s.terrain = TerrainTypeName(result.problem.terrain.type);
+  s.towr_cli_version = TOWR_CLI_VERSION;
+  s.ipopt_version = SolverVersion();
+  if (s.converged && result.verify.passed) {
+    s.message = "converged; plan passed the independent physics check";
+  } else if (s.converged) {
+    s.message = "converged, but the plan failed the independent physics check";
+  } else {
+    s.message = "did not converge (" + s.status +
+                "): no physically consistent plan was found; results are marked converged: false";
+  }
+}
+
 void CheckPlannable(const Problem& problem) {
-  if (problem.formulation != Formulation::kSrbdPhase)
-    throw InputError(problem.source_file, 0, 0, "formulation",
-                     "'" + FormulationName(problem.formulation) +
-                         "' is not implemented yet in this version (only srbd_phase)");
+  if (problem.formulation == Formulation::kZmpVertex) CheckZmpVertex(problem);
+  if (problem.formulation == Formulation::kZmpFootholds) CheckZmpFootholds(problem);
   try {
     MakeTerrain(problem.terrain);
   } catch (const std::invalid_argument& e) {
@@ -36,6 +60,11 @@ void CheckPlannable(const Problem& problem) {
 
 PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   CheckPlannable(input);
+  switch (input.formulation) {
+    case Formulation::kZmpVertex: return PlanZmpVertex(input, progress);
+    case Formulation::kZmpFootholds: return PlanZmpFootholds(input, progress);
+    case Formulation::kSrbdPhase: break;
+  }
   PlanResult result;
   result.problem = input;
   Problem& p = result.problem;
@@ -92,28 +121,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   result.trajectory = formulation.Sample(result.solver.x, p.output.sample_dt);
   result.verify = Verify(p, *terrain, formulation.Sample(result.solver.x, kVerifyDt));
 
-  SolveSummary& s = result.summary;
-  s.status = result.solver.status;
-  s.converged = result.solver.converged;
-  s.iterations = result.solver.iterations;
-  s.objective = result.solver.objective;
-  s.solve_time_s = result.solver.solve_time_s;
-  s.n_variables = formulation.nlp().n_variables();
-  s.n_constraints = formulation.nlp().n_constraints();
-  s.max_constraint_violation = result.solver.max_violation;
-  s.formulation = FormulationName(p.formulation);
-  s.robot = p.robot.name;
-  s.terrain = TerrainTypeName(p.terrain.type);
-  s.towr_cli_version = TOWR_CLI_VERSION;
-  s.ipopt_version = SolverVersion();
-  if (s.converged && result.verify.passed) {
-    s.message = "converged; plan passed the independent physics check";
-  } else if (s.converged) {
-    s.message = "converged, but the plan failed the independent physics check";
-  } else {
-    s.message = "did not converge (" + s.status +
-                "): no physically consistent plan was found; results are marked converged: false";
-  }
+  FillSummary(result, formulation.nlp().n_variables(), formulation.nlp().n_constraints());
   return result;
 }
 
