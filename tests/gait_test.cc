@@ -119,15 +119,35 @@ TEST(MakeGait, BipedWalkDurationsBeforeScaling) {
   }
 }
 
-TEST(MakeGait, ScalingKeepsRatios) {
+TEST(MakeGait, ShortHorizonScalesEverything) {
+  // The two 0.3 s stands take more than a quarter of both horizons: all phases scale alike.
   const ContactSchedule a = MakeGait("trot", 4, 3, 1.0);
-  const ContactSchedule b = MakeGait("trot", 4, 3, 3.0);
+  const ContactSchedule b = MakeGait("trot", 4, 3, 2.0);
   for (int f = 0; f < 4; ++f) {
     ASSERT_EQ(a[f].durations.size(), b[f].durations.size());
     for (size_t i = 0; i < a[f].durations.size(); ++i) {
-      EXPECT_NEAR(3.0 * a[f].durations[i], b[f].durations[i], 1e-12);
+      EXPECT_NEAR(2.0 * a[f].durations[i], b[f].durations[i], 1e-12);
     }
   }
+}
+
+TEST(MakeGait, LongHorizonKeepsTheStandsAndScalesTheBody) {
+  // ANYmal's walk over 2.4 s: the stands keep 0.3 s (the robot settles after its last
+  // touch-down), the body is scaled into the remaining 1.8 s, ratios within it kept.
+  const double T = 2.4;
+  const ContactSchedule s = MakeGait("walk", 4, 4, T);
+  const ContactSchedule longer = MakeGait("walk", 4, 4, 2 * T - 0.6);
+  double last_touchdown = 0;
+  for (int f = 0; f < 4; ++f) {
+    const auto& d = s[f].durations;
+    EXPECT_GE(d.front(), 0.3 - 1e-12);
+    EXPECT_GE(d.back(), 0.3 - 1e-12);
+    last_touchdown = std::max(last_touchdown, T - d.back());
+    ASSERT_EQ(d.size(), longer[f].durations.size());
+    for (size_t i = 1; i + 1 < d.size(); ++i)  // body phases: twice as long in 2T - 0.6
+      EXPECT_NEAR(2 * d[i], longer[f].durations[i], 1e-12);
+  }
+  EXPECT_NEAR(last_touchdown, T - 0.3, 1e-12);
 }
 
 TEST(MakeGait, PairsMoveTogether) {

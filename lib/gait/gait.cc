@@ -317,9 +317,22 @@ ContactSchedule MakeGait(const std::string& pattern, int n_feet, int steps_per_f
     seq.insert(seq.end(), body.begin(), body.end());
     seq.push_back({stand, all});
   }
+  // The initial and final stands keep their length in seconds when they take at most a
+  // quarter of the horizon (the robot needs that time to settle after its last touch-down:
+  // scaled with a long body, a 0.3 s stand shrinks to ~0.1 s and the last landing must stop
+  // the body within a few force pieces); only the body is scaled. Otherwise (short horizons)
+  // everything is scaled alike.
   double total = 0.0;
   for (const auto& p : seq) total += p.duration;
-  const double scale = horizon / total;
+  double scale = horizon / total;
+  if (it->build && seq.size() > 2) {
+    const double stands = seq.front().duration + seq.back().duration;
+    if (stands <= 0.25 * horizon && total > stands) {
+      scale = (horizon - stands) / (total - stands);
+      seq.front().duration /= scale;
+      seq.back().duration /= scale;
+    }
+  }
 
   // Per foot: merge consecutive phases with the same state, scale, make the sum exact.
   ContactSchedule schedule(n_feet);
