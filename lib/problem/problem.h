@@ -55,6 +55,15 @@ struct Discretization {
   int polys_per_stance_force = 3;    ///< [-] force polynomials per stance
 };
 
+/// Options of the zmp_vertex formulation (thesis ch. 4), the `zmp_vertex:` block.
+struct ZmpVertexConfig {
+  double poly_duration = 0.05;     ///< [s] duration of each quartic CoM polynomial
+  double cop_dt = 0.02;            ///< [s] longest interval of constant vertex loads lambda
+  double robustness_weight = 1.0;  ///< [-] weight of the robustness cost J_lambda (4.21)
+  double swing_height = 0.08;      ///< [m] apex of the (fixed) vertical swing profile
+  double max_foot_yaw = 0.5;       ///< [rad] foot yaw range around the base yaw (polygonal feet)
+};
+
 struct SolverConfig {
   int max_iter = 3000;
   double max_cpu_time = 60.0;        ///< [s]
@@ -89,6 +98,7 @@ struct Problem {
   GoalState goal;
   GaitConfig gait;
   Discretization discretization;
+  ZmpVertexConfig zmp_vertex;          ///< used by formulation zmp_vertex only
   SolverConfig solver;
   OutputConfig output;
 };

@@ -772,7 +772,8 @@ void CheckTerrainBuilds(const At& at, const TerrainConfig& config) {
 
 const std::vector<std::string> kTopKeys = {"name",    "formulation",    "robot", "terrain",
                                            "duration", "initial",       "goal",  "gait",
-                                           "discretization", "solver", "output"};
+                                           "discretization", "solver", "output",
+                                           "zmp_vertex"};
 const std::vector<std::string> kBaseKeys = {"pos", "rpy", "lin_vel", "ang_vel"};
 const std::vector<std::string> kFreeCoords = {"x", "y", "z", "roll", "pitch", "yaw"};
 const std::vector<std::string> kGaitKeys = {"pattern", "steps_per_foot", "optimize_timing",
@@ -781,6 +782,9 @@ const std::vector<std::string> kPhaseKeys = {"contact_at_start", "durations"};
 const std::vector<std::string> kDiscretizationKeys = {"base_poly_duration", "dt_dynamics",
                                                       "dt_range_of_motion", "polys_per_swing",
                                                       "polys_per_stance_force"};
+const std::vector<std::string> kZmpVertexKeys = {"poly_duration", "cop_dt",
+                                                  "robustness_weight", "swing_height",
+                                                  "max_foot_yaw"};
 const std::vector<std::string> kSolverKeys = {"max_iter", "max_cpu_time", "tol",
                                               "hessian",  "linear_solver", "print_level"};
 const std::vector<std::string> kHessianNames = {"limited-memory", "exact"};
@@ -1036,6 +1040,17 @@ void ReadDiscretization(const At& at, Discretization* d) {
   }
 }
 
+void ReadZmpVertex(const At& at, ZmpVertexConfig* z) {
+  CheckMap(at, kZmpVertexKeys);
+  if (const At a = Child(at, "poly_duration"); a.present) z->poly_duration = ReadPositive(a);
+  if (const At a = Child(at, "cop_dt"); a.present) z->cop_dt = ReadPositive(a);
+  if (const At a = Child(at, "robustness_weight"); a.present) {
+    z->robustness_weight = ReadNonNegative(a);
+  }
+  if (const At a = Child(at, "swing_height"); a.present) z->swing_height = ReadNonNegative(a);
+  if (const At a = Child(at, "max_foot_yaw"); a.present) z->max_foot_yaw = ReadNonNegative(a);
+}
+
 void ReadSolver(const At& at, SolverConfig* s) {
   CheckMap(at, kSolverKeys);
   if (const At a = Child(at, "max_iter"); a.present) s->max_iter = ReadInt(a, 1);
@@ -1113,6 +1128,7 @@ Problem ReadProblem(const YAML::Node& doc, const Source& src, const std::string&
 
   ReadGait(Child(root, "gait"), p.robot, p.duration, &p.gait);
   ReadDiscretization(Child(root, "discretization"), &p.discretization);
+  ReadZmpVertex(Child(root, "zmp_vertex"), &p.zmp_vertex);
   ReadSolver(Child(root, "solver"), &p.solver);
   ReadOutput(Child(root, "output"), &p.output);
   return p;
@@ -1278,6 +1294,16 @@ YAML::Node ProblemToNode(const Problem& p) {
   d["polys_per_swing"] = p.discretization.polys_per_swing;
   d["polys_per_stance_force"] = p.discretization.polys_per_stance_force;
   n["discretization"] = d;
+
+  if (p.formulation == Formulation::kZmpVertex) {
+    YAML::Node z(YAML::NodeType::Map);
+    z["poly_duration"] = Num(p.zmp_vertex.poly_duration);
+    z["cop_dt"] = Num(p.zmp_vertex.cop_dt);
+    z["robustness_weight"] = Num(p.zmp_vertex.robustness_weight);
+    z["swing_height"] = Num(p.zmp_vertex.swing_height);
+    z["max_foot_yaw"] = Num(p.zmp_vertex.max_foot_yaw);
+    n["zmp_vertex"] = z;
+  }
 
   YAML::Node s(YAML::NodeType::Map);
   s["max_iter"] = p.solver.max_iter;
