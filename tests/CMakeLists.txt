@@ -23,6 +23,18 @@ foreach(name ${E2E_PROBLEMS})
   set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 600)
 endforeach()
 
+# zmp_vertex problems (thesis ch. 4): each solves in seconds and passes the independent check.
+set(ZMP_E2E_PROBLEMS zmp_walk_hyq zmp_walk_hyq_4steps zmp_trot_hyq zmp_trot_hyq_4steps
+    zmp_pace_hyq zmp_pace_hyq_4steps zmp_bound_hyq zmp_bound_hyq_4steps zmp_biped_walk
+    zmp_limp_hyq zmp_walk_trot_transition zmp_push_recovery)
+foreach(name ${ZMP_E2E_PROBLEMS})
+  add_test(NAME e2e_${name}
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                   -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/${name}.yaml
+                   -DOUT=${CMAKE_BINARY_DIR}/e2e/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_solve.cmake)
+  set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 300)
+endforeach()
+
 # ANYmal across TOWR's chimney (a 72 degree wall over a pit, friction 0.5) is impossible:
 # the solve must end within its time limit, exit 1, converged: false, and say so.
 add_test(NAME e2e_impossible_anymal_chimney

@@ -196,6 +196,8 @@ TEST(ZmpVertexCapturePoint, OnePointFootUnconstrainedStepsOnTheCapturePoint) {
       p.initial.base.pos.head<2>() + std::sqrt(h / kGravity) * p.initial.base.lin_vel.head<2>();
   const Eigen::Vector2d foot(r.x[f.model().FootIndex(0, 0, 0)], r.x[f.model().FootIndex(0, 0, 1)]);
   EXPECT_LT((foot - capture).norm(), 1e-3) << foot.transpose() << " vs " << capture.transpose();
+  ::testing::Test::RecordProperty("capture_point_error_um",
+                                  std::to_string((foot - capture).norm() * 1e6));
   // Sanity of the sampled plan: the CoM comes to rest above the foot.
   const Trajectory traj = f.Sample(r.x, 0.01);
   EXPECT_LT((traj.samples.back().base_pos.head<2>() - foot).norm(), 5e-3);
