@@ -155,9 +155,11 @@ TEST_F(CliTest, ValidateBadOverrideExits2WithLocation) {
 
 TEST_F(CliTest, ValidateRejectsWhatSolveCannotDo) {
   WriteText(dir_ / "ok.yaml", "robot: anymal\n");
-  const CliRun zmp = Run("validate '" + (dir_ / "ok.yaml").string() + "' --set formulation=zmp_vertex");
+  // zmp_vertex cannot plan a flight phase (the LIPM needs a support at every instant).
+  const CliRun zmp = Run("validate '" + (dir_ / "ok.yaml").string() +
+                         "' --set formulation=zmp_vertex --set gait.pattern=bound");
   EXPECT_EQ(zmp.exit_code, 2);
-  EXPECT_CONTAINS(zmp.err, "formulation: 'zmp_vertex' is not implemented yet");
+  EXPECT_CONTAINS(zmp.err, "gait: zmp_vertex: no foot is in contact");
   const CliRun exact = Run("validate '" + (dir_ / "ok.yaml").string() + "' --set solver.hessian=exact");
   EXPECT_EQ(exact.exit_code, 2);
   EXPECT_CONTAINS(exact.err, "solver.hessian");
