@@ -146,6 +146,27 @@ TEST(ZmpVertexJacobian, EveryConstraintAndTheCostMatchFiniteDifferences) {
   }
 }
 
+TEST(ZmpVertexJacobian, EveryRowWrittenAndPatternFixed) {
+  for (bool square : {false, true}) {
+    const Problem p = JacobianTask(square);
+    ZmpVertexFormulation f(p, p.gait.phases, ZmpVertexFormulation::Options{});
+    const Eigen::VectorXd x1 = RandomPoint(f.nlp(), 11), x2 = RandomPoint(f.nlp(), 12);
+    for (const auto& c : f.nlp().constraints()) {
+      Eigen::VectorXd g = Eigen::VectorXd::Constant(c->rows(), std::nan(""));
+      Eigen::VectorXd lo = g, hi = g;
+      c->Evaluate(x1, g);
+      c->Bounds(lo, hi);
+      EXPECT_TRUE(g.allFinite()) << c->name();
+      EXPECT_FALSE(lo.hasNaN() || hi.hasNaN()) << c->name();
+      JacobianWriter s1(JacobianWriter::Mode::kStructure), s2(JacobianWriter::Mode::kStructure);
+      c->Jacobian(x1, s1);
+      c->Jacobian(x2, s2);
+      EXPECT_EQ(s1.rows(), s2.rows()) << c->name();
+      EXPECT_EQ(s1.cols(), s2.cols()) << c->name();
+    }
+  }
+}
+
 TEST(ZmpVertexJacobian, CheckerCatchesAWrongDerivative) {
   // The checker is live for this NLP: perturbing the analytic Jacobian values must be noticed.
   const Problem p = JacobianTask(false);
