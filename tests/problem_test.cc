@@ -125,6 +125,7 @@ TEST(ProblemDefaults, EveryKeyHasItsDocumentedDefault) {
   EXPECT_EQ(p.gait.steps_per_foot, 3);
   EXPECT_FALSE(p.gait.optimize_timing);
   EXPECT_EQ(p.gait.phase_duration_bounds, Eigen::Vector2d(0.1, 2.0));
+  EXPECT_EQ(p.gait.switch_time_window, 0.5);
   // Discretization defaults are tuned by the formulation engineers: compare with the header.
   EXPECT_DOUBLE_EQ(p.discretization.base_poly_duration, d.discretization.base_poly_duration);
   EXPECT_DOUBLE_EQ(p.discretization.dt_dynamics, d.discretization.dt_dynamics);
@@ -679,6 +680,8 @@ INSTANTIATE_TEST_SUITE_P(
                 37, "gait.phase_duration_bounds[1]", "must be >= the minimum 0.5, got 0.2"},
         BadCase{"bounds_zero", "gait: {phase_duration_bounds: [0, 1]}\n", {}, "bad.yaml", 1, 32,
                 "gait.phase_duration_bounds[0]", "must be > 0, got 0"},
+        BadCase{"switch_window_negative", "gait: {switch_time_window: -0.2}\n", {}, "bad.yaml", 1,
+                28, "gait.switch_time_window", "must be > 0, got -0.2"},
         BadCase{"odd_width", "output:\n  render: {width: 961}\n", {}, "bad.yaml", 2, 19,
                 "output.render.width", "must be a positive even number"},
         BadCase{"zero_tol", "solver: {tol: 0}\n", {}, "bad.yaml", 1, 15, "solver.tol",

@@ -87,16 +87,16 @@ PhaseSpline MakeFootSpline(Eigen::VectorXd& x, bool timing) {
     }
   }
   if (timing) {
-    s.SetDurationVariables({v, v + 1}, 0.1, 1.0);
+    s.SetTimingVariables({v, v + 1}, {0.1, 0.2}, {1.0, 1.1});
     v += 2;
   }
   x.resize(v);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < v; ++i) x[i] = u(rng);
-  if (timing) {
+  if (timing) {  // switch times: durations 0.3, 0.4, 0.5
     x[v - 2] = 0.3;
-    x[v - 1] = 0.4;
+    x[v - 1] = 0.7;
   }
   return s;
 }
@@ -130,10 +130,10 @@ TEST(PhaseSpline, DurationJacobianMatchesFiniteDifferences) {
   const double h = 1e-7;
   for (double t : {0.35, 0.45, 0.55, 0.65}) {
     s.Evaluate(x, t, e);
-    for (int m = 0; m < s.num_duration_vars(); ++m) {
+    for (int m = 0; m < s.num_timing_vars(); ++m) {
       Eigen::VectorXd xp = x, xm = x;
-      xp[s.duration_vars()[m]] += h;
-      xm[s.duration_vars()[m]] -= h;
+      xp[s.timing_vars()[m]] += h;
+      xm[s.timing_vars()[m]] -= h;
       s.Evaluate(xp, t, ep);
       s.Evaluate(xm, t, em);
       for (int o = 0; o < 3; ++o) {
@@ -151,20 +151,27 @@ TEST(PhaseSpline, LastPhaseEndsAtTheHorizon) {
   std::vector<double> d;
   s.Durations(x, d);
   EXPECT_NEAR(d[0] + d[1] + d[2], 1.2, 1e-12);
-  EXPECT_DOUBLE_EQ(s.DurationDerivative(2, 0), -1.0);
+  EXPECT_NEAR(d[0], 0.3, 1e-12);
+  EXPECT_NEAR(d[1], 0.4, 1e-12);
+  // Variables are the switch times t_1, t_2: d0 = t1, d1 = t2 - t1, d2 = T - t2.
+  EXPECT_DOUBLE_EQ(s.DurationDerivative(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(s.DurationDerivative(0, 1), 0.0);
+  EXPECT_DOUBLE_EQ(s.DurationDerivative(1, 0), -1.0);
   EXPECT_DOUBLE_EQ(s.DurationDerivative(1, 1), 1.0);
-  EXPECT_DOUBLE_EQ(s.DurationDerivative(1, 0), 0.0);
+  EXPECT_DOUBLE_EQ(s.DurationDerivative(2, 0), 0.0);
+  EXPECT_DOUBLE_EQ(s.DurationDerivative(2, 1), -1.0);
 }
 
 TEST(PhaseSpline, PossibleNodesCoverTheActiveSegment) {
   Eigen::VectorXd x;
   const PhaseSpline s = MakeFootSpline(x, true);
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> dur(0.1, 0.55), tt(0.0, 1.2);
+  std::uniform_real_distribution<double> t1(0.1, 1.0), t2(0.2, 1.1), tt(0.0, 1.2);
   auto e = s.MakeEval();
   for (int k = 0; k < 200; ++k) {
-    x[s.duration_vars()[0]] = dur(rng);
-    x[s.duration_vars()[1]] = dur(rng);
+    // Switch times anywhere within their bounds, even crossing (an infeasible iterate).
+    x[s.timing_vars()[0]] = t1(rng);
+    x[s.timing_vars()[1]] = t2(rng);
     const double t = tt(rng);
     s.Evaluate(x, t, e);
     const auto nodes = s.PossibleNodes(t);

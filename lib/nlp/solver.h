@@ -33,6 +33,8 @@ struct SolverResult {
   int iterations = 0;
   double objective = 0;
   double solve_time_s = 0;  ///< [s] wall time inside the solver
+  double cpu_time_s = 0;    ///< [s] CPU time of this process inside the solver (the budget
+                            ///< that solver.max_cpu_time limits, as Ipopt's max_cpu_time)
   double max_violation = 0; ///< largest constraint/bound violation at x
   double eval_time_s = 0;   ///< [s] time spent in our function/Jacobian callbacks
   Eigen::VectorXd x;

@@ -8,6 +8,7 @@
 #include <IpoptConfig.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <stdexcept>
 
@@ -203,7 +204,9 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
 
   Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, progress);
   const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
+  const std::clock_t c1 = std::clock();
   const auto t1 = Clock::now();
 
   SolverResult r;
@@ -212,6 +215,7 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   r.iterations = adapter->iterations_;
   r.objective = adapter->final_obj_;
   r.solve_time_s = Seconds(t0, t1);
+  r.cpu_time_s = static_cast<double>(c1 - c0) / CLOCKS_PER_SEC;
   r.eval_time_s = adapter->eval_s_;
   r.x = adapter->final_x_.size() == nlp.n_variables() ? adapter->final_x_ : nlp.InitialGuess();
   r.max_violation = nlp.MaxViolation(r.x);

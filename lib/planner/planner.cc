@@ -102,14 +102,15 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // Stage 2 runs unless stage 1 already clears the terrain, or used up the time budget (a
   // solve must end within max_cpu_time).
   const bool out_of_time = first.status == "Maximum_CpuTime_Exceeded" ||
-                           first.solve_time_s >= p.solver.max_cpu_time;
+                           first.cpu_time_s >= p.solver.max_cpu_time;
   if (!out_of_time &&
       (!first.converged || full.nlp().MaxViolation(first.x) > opt.constr_viol_tol)) {
-    opt.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - first.solve_time_s);
+    opt.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - first.cpu_time_s);
     opt.max_iter = std::max(1, p.solver.max_iter - first.iterations);
     result.solver = solve(full.nlp());
     result.solver.iterations += first.iterations;
     result.solver.solve_time_s += first.solve_time_s;
+    result.solver.cpu_time_s += first.cpu_time_s;
     result.solver.eval_time_s += first.eval_time_s;
   } else {
     result.solver.max_violation = full.nlp().MaxViolation(first.x);

@@ -44,6 +44,9 @@ struct GaitConfig {
   int steps_per_foot = 3;                   ///< [-] swings per foot for a named pattern
   bool optimize_timing = false;             ///< phase durations become decision variables
   Eigen::Vector2d phase_duration_bounds = Eigen::Vector2d(0.1, 2.0);  ///< [s]
+  /// [s] with optimize_timing, each phase switch stays within this distance of its time in
+  /// the initial schedule (keeps the Jacobian sparse: a time can only fall in nearby phases).
+  double switch_time_window = 0.5;
   ContactSchedule phases;                   ///< explicit schedule (pattern == "explicit")
 };
 

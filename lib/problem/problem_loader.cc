@@ -777,7 +777,8 @@ const std::vector<std::string> kTopKeys = {"name",    "formulation",    "robot",
 const std::vector<std::string> kBaseKeys = {"pos", "rpy", "lin_vel", "ang_vel"};
 const std::vector<std::string> kFreeCoords = {"x", "y", "z", "roll", "pitch", "yaw"};
 const std::vector<std::string> kGaitKeys = {"pattern", "steps_per_foot", "optimize_timing",
-                                            "phase_duration_bounds", "phases"};
+                                            "phase_duration_bounds", "switch_time_window",
+                                            "phases"};
 const std::vector<std::string> kPhaseKeys = {"contact_at_start", "durations"};
 const std::vector<std::string> kDiscretizationKeys = {"base_poly_duration", "dt_dynamics",
                                                       "dt_range_of_motion", "polys_per_swing",
@@ -975,6 +976,9 @@ void ReadGait(const At& at, const RobotModel& robot, double duration, GaitConfig
       Fail(hi_at, "must be >= the minimum " + FormatNumber(lo) + ", got " + Got(hi_at));
     }
     gait->phase_duration_bounds = Eigen::Vector2d(lo, hi);
+  }
+  if (const At a = Child(at, "switch_time_window"); a.present) {
+    gait->switch_time_window = ReadPositive(a);
   }
   const At pattern = Child(at, "pattern");
   const At phases = Child(at, "phases");
@@ -1285,6 +1289,7 @@ YAML::Node ProblemToNode(const Problem& p) {
   gait["steps_per_foot"] = p.gait.steps_per_foot;
   gait["optimize_timing"] = p.gait.optimize_timing;
   gait["phase_duration_bounds"] = NumList(p.gait.phase_duration_bounds);
+  gait["switch_time_window"] = Num(p.gait.switch_time_window);
   n["gait"] = gait;
 
   YAML::Node d(YAML::NodeType::Map);

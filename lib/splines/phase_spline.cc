@@ -34,12 +34,14 @@ PhaseSpline::PhaseSpline(std::vector<Phase> phases, double horizon)
   nodes_.resize(node + 1);
 }
 
-void PhaseSpline::SetDurationVariables(std::vector<int> vars, double lo, double hi) {
-  if (static_cast<int>(vars.size()) != num_phases() - 1)
-    throw std::logic_error("SetDurationVariables: need one variable per phase but the last");
+void PhaseSpline::SetTimingVariables(std::vector<int> vars, std::vector<double> lower,
+                                     std::vector<double> upper) {
+  const size_t n = static_cast<size_t>(num_phases() - 1);
+  if (vars.size() != n || lower.size() != n || upper.size() != n)
+    throw std::logic_error("SetTimingVariables: need one switch time per phase but the last");
   dur_vars_ = std::move(vars);
-  dur_lo_ = lo;
-  dur_hi_ = hi;
+  t_lo_ = std::move(lower);
+  t_hi_ = std::move(upper);
 }
 
 void PhaseSpline::Durations(const Eigen::VectorXd& x, std::vector<double>& d) const {
@@ -49,18 +51,17 @@ void PhaseSpline::Durations(const Eigen::VectorXd& x, std::vector<double>& d) co
     for (int k = 0; k < K; ++k) d[k] = phases_[k].duration;
     return;
   }
-  double sum = 0;
+  double prev = 0;
   for (int k = 0; k < K - 1; ++k) {
-    d[k] = x[dur_vars_[k]];
-    sum += d[k];
+    d[k] = x[dur_vars_[k]] - prev;
+    prev = x[dur_vars_[k]];
   }
-  d[K - 1] = horizon_ - sum;
+  d[K - 1] = horizon_ - prev;
 }
 
 double PhaseSpline::DurationDerivative(int k, int m) const {
   if (dur_vars_.empty()) return 0;
-  if (k == num_phases() - 1) return -1;
-  return k == m ? 1 : 0;
+  return (m == k ? 1.0 : 0.0) - (m == k - 1 ? 1.0 : 0.0);
 }
 
 void PhaseSpline::SegmentTiming(const std::vector<double>& d, int s, double& t0, double& T,
@@ -71,7 +72,7 @@ void PhaseSpline::SegmentTiming(const std::vector<double>& d, int s, double& t0,
   const double frac = static_cast<double>(seg.index) / seg.count;
   t0 = start + frac * d[seg.phase];
   T = std::max(d[seg.phase] / seg.count, kMinSegmentDuration);
-  const int nd = num_duration_vars();
+  const int nd = num_timing_vars();
   for (int m = 0; m < nd; ++m) {
     double dt0 = 0;
     for (int k = 0; k < seg.phase; ++k) dt0 += DurationDerivative(k, m);
@@ -83,7 +84,7 @@ void PhaseSpline::SegmentTiming(const std::vector<double>& d, int s, double& t0,
 
 PhaseSpline::Eval PhaseSpline::MakeEval() const {
   Eval e;
-  for (auto& m : e.d_dur) m.setZero(3, num_duration_vars());
+  for (auto& m : e.d_dur) m.setZero(3, num_timing_vars());
   return e;
 }
 
@@ -100,7 +101,7 @@ Eigen::Vector3d PhaseSpline::NodeVel(const Eigen::VectorXd& x, int n) const {
 void PhaseSpline::Evaluate(const Eigen::VectorXd& x, double t, Eval& e) const {
   thread_local std::vector<double> d;
   Durations(x, d);
-  const int nd = num_duration_vars();
+  const int nd = num_timing_vars();
   // Find the segment containing t (phases first, then the piece inside).
   t = std::clamp(t, 0.0, horizon_);
   int k = 0;
@@ -157,7 +158,7 @@ void PhaseSpline::EvaluatePiece(const Eigen::VectorXd& x, int s, double fraction
   const Segment& seg = segments_[s];
   thread_local std::vector<double> d, d_t0;
   Durations(x, d);
-  const int nd = num_duration_vars();
+  const int nd = num_timing_vars();
   d_t0.resize(nd);
   e.T_dur.resize(nd);
   double t0, T;
@@ -191,7 +192,7 @@ void PhaseSpline::EmitPieceRow(JacobianWriter& jac, int row, int s, const PieceE
       for (int d = 0; d < 3; ++d) jac.Add(row, node.vel_var + d, e.w[order][2 * q + 1] * dir[d]);
   }
   const double along = dir.dot(e.d_T[order]);
-  for (int m = 0; m < num_duration_vars(); ++m) jac.Add(row, dur_vars_[m], along * e.T_dur[m]);
+  for (int m = 0; m < num_timing_vars(); ++m) jac.Add(row, dur_vars_[m], along * e.T_dur[m]);
 }
 
 std::vector<int> PhaseSpline::PossibleNodes(double t) const {
@@ -215,11 +216,14 @@ std::vector<int> PhaseSpline::PossibleNodes(double t) const {
                ? std::vector<int>{segments_[s].node0}
                : std::vector<int>{segments_[s].node0, segments_[s].node1};
   } else {
-    // Phase k starts in [max(k lo, T - (K-k) hi), min(k hi, T - (K-k) lo)] (with slack).
-    const double slack = 0.05 * horizon_;
+    // Phase k covers [t_k, t_{k+1}) and the solver keeps the switch times inside their
+    // bounds, so t can only fall in phase k if lower(t_k) <= t <= upper(t_{k+1}). (Evaluate
+    // finds the first k with t < t_{k+1}, having passed t >= t_k: this holds even for an
+    // iterate in which switch times cross.) The slack covers Ipopt's bound relaxation.
+    const double slack = 1e-6 * horizon_ + 1e-9;
     for (int k = 0; k < K; ++k) {
-      const double s_min = std::max(k * dur_lo_, horizon_ - (K - k) * dur_hi_) - slack;
-      const double e_max = std::min((k + 1) * dur_hi_, horizon_ - (K - k - 1) * dur_lo_) + slack;
+      const double s_min = (k == 0 ? 0.0 : t_lo_[k - 1]) - slack;
+      const double e_max = (k == K - 1 ? horizon_ : t_hi_[k]) + slack;
       if (s_min <= t && t <= e_max) phases_possible.push_back(k);
     }
   }
@@ -267,7 +271,7 @@ void PhaseSpline::EmitRow(JacobianWriter& jac, int row, const Eval& e,
       for (int d = 0; d < 3; ++d)
         if (dims & (1u << d)) jac.Add(row, node.vel_var + d, cv[d]);
   }
-  for (int m = 0; m < num_duration_vars(); ++m) {
+  for (int m = 0; m < num_timing_vars(); ++m) {
     double v = 0;
     for (int o = 0; o < 3; ++o)
       if (w[o]) v += w[o]->dot(e.d_dur[o].col(m));

@@ -9,9 +9,11 @@ namespace towr {
 
 /// A 3D spline of phases (thesis 5.4.2): each phase is either held constant (one node) or
 /// made of `polys` cubic Hermite pieces of equal duration. Neighbouring phases share their
-/// boundary node, so value and derivative are continuous. Phase durations are fixed or
-/// decision variables ("phase-based"): with n_dur duration variables for the first K-1
-/// phases, the last phase lasts T - sum(others), so every spline ends exactly at T.
+/// boundary node, so value and derivative are continuous. Phase timing is fixed or made of
+/// decision variables ("phase-based"): the K-1 switch times t_1 < ... < t_{K-1} between the
+/// K phases are variables (t_0 = 0, t_K = T fixed), duration k is t_{k+1} - t_k, so every
+/// spline ends exactly at T. Each switch time has bounds (a window around its initial value,
+/// kept by the solver as variable bounds) from which the sparsity pattern is computed.
 /// The base motion is the special case of one phase of uniform pieces.
 ///
 /// Each node holds a position and a derivative 3-vector; each is either a block of 3
@@ -40,7 +42,7 @@ class PhaseSpline {
     int segment = 0;
     Eigen::Vector3d value[3];  ///< position, velocity, acceleration
     double w[3][4] = {};       ///< weights of (x0, v0, x1, v1) for each derivative order
-    Eigen::Matrix<double, 3, Eigen::Dynamic> d_dur[3];  ///< d value[k] / d duration vars
+    Eigen::Matrix<double, 3, Eigen::Dynamic> d_dur[3];  ///< d value[k] / d timing vars
   };
 
   PhaseSpline(std::vector<Phase> phases, double horizon);
@@ -57,18 +59,20 @@ class PhaseSpline {
   int PhaseFirstSegment(int k) const { return phase_first_segment_[k]; }
   double horizon() const { return horizon_; }
 
-  /// Makes the first K-1 durations decision variables (global indices `vars`, size K-1),
+  /// Makes the K-1 switch times decision variables (global indices `vars`, size K-1); var m
+  /// is t_{m+1}, and lower[m] <= t_{m+1} <= upper[m] are its bounds (used for the pattern).
   /// with bounds [lo, hi] used to compute the sparsity pattern.
-  void SetDurationVariables(std::vector<int> vars, double lo, double hi);
-  const std::vector<int>& duration_vars() const { return dur_vars_; }
-  int num_duration_vars() const { return static_cast<int>(dur_vars_.size()); }
+  void SetTimingVariables(std::vector<int> vars, std::vector<double> lower,
+                          std::vector<double> upper);
+  const std::vector<int>& timing_vars() const { return dur_vars_; }
+  int num_timing_vars() const { return static_cast<int>(dur_vars_.size()); }
 
   /// Phase durations at x.
   void Durations(const Eigen::VectorXd& x, std::vector<double>& d) const;
-  /// d (duration of phase k) / d (duration variable m): 1, 0 or -1 (last phase).
+  /// d (duration of phase k) / d (timing variable m = t_{m+1}): +1 (m = k), -1 (m = k-1), 0.
   double DurationDerivative(int k, int m) const;
   /// Start time [s] and duration [s] of segment s at x, and their derivatives w.r.t. the
-  /// duration variables (d_t0 and d_T sized num_duration_vars()).
+  /// duration variables (d_t0 and d_T sized num_timing_vars()).
   void SegmentTiming(const std::vector<double>& durations, int s, double& t0, double& T,
                      double* d_t0, double* d_T) const;
 
@@ -113,7 +117,7 @@ class PhaseSpline {
   std::vector<bool> node_constant_;
   std::vector<int> phase_first_segment_;
   std::vector<int> dur_vars_;
-  double dur_lo_ = 0, dur_hi_ = 0;
+  std::vector<double> t_lo_, t_hi_;  ///< bounds of the switch times t_1 .. t_{K-1}
   double horizon_;
 };
 

@@ -543,8 +543,8 @@ class ForceConstraint : public ConstraintSet {
         const Eigen::Vector2d dxy = da[r].transpose() * pt.f;
         jac.Add(row, foot_var, dxy.x());
         jac.Add(row, foot_var + 1, dxy.y());
-        for (int m = 0; m < spline.num_duration_vars(); ++m)
-          jac.Add(row, spline.duration_vars()[m], a[r].dot(pt.df_dT) * pt.d_T[m]);
+        for (int m = 0; m < spline.num_timing_vars(); ++m)
+          jac.Add(row, spline.timing_vars()[m], a[r].dot(pt.df_dT) * pt.d_T[m]);
       }
     }
   }
@@ -572,8 +572,8 @@ class ForceConstraint : public ConstraintSet {
       spline.Durations(x, sc.dur);
       sc.foot = ref.foot;
     }
-    pt.d_T.resize(spline.num_duration_vars());
-    sc.d_t0.resize(spline.num_duration_vars());
+    pt.d_T.resize(spline.num_timing_vars());
+    sc.d_t0.resize(spline.num_timing_vars());
     double t0, T;
     spline.SegmentTiming(sc.dur, ref.segment, t0, T, sc.d_t0.data(), pt.d_T.data());
     const BezierWeights bw = ComputeBezierWeights(T);
@@ -653,8 +653,8 @@ class SwingConstraint : public ConstraintSet {
         jac.Add(rv, vv + c, 1.0);
         jac.Add(rv, va + c, 1.0 / d);
         jac.Add(rv, vb + c, -1.0 / d);
-        for (int m = 0; m < spline.num_duration_vars(); ++m)
-          jac.Add(rv, spline.duration_vars()[m],
+        for (int m = 0; m < spline.num_timing_vars(); ++m)
+          jac.Add(rv, spline.timing_vars()[m],
                   (B[c] - A[c]) / (d * d) * spline.DurationDerivative(row.phase, m));
       }
     }
@@ -670,30 +670,56 @@ class SwingConstraint : public ConstraintSet {
 };
 
 // ---------------------------------------------------------------------------------------
-class TotalDurationConstraint : public ConstraintSet {
+/// Duration bounds of every phase of every foot with optimized timing: lo <= t_{k+1} - t_k
+/// <= hi (t_0 = 0, t_K = T), one row per phase.
+class PhaseDurationConstraint : public ConstraintSet {
  public:
-  explicit TotalDurationConstraint(const SrbdModel& m)
-      : ConstraintSet("total_duration", m.num_feet()), m_(m) {}
+  explicit PhaseDurationConstraint(const SrbdModel& m) : ConstraintSet("phase_durations", 0), m_(m) {
+    int rows = 0;
+    for (int i = 0; i < m.num_feet(); ++i) {
+      const int nv = m.motion[i].num_timing_vars();
+      if (nv > 0) rows += nv + 1;
+    }
+    set_rows(rows);
+  }
 
   void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
     const auto& b = m_.problem.gait.phase_duration_bounds;
+    int row = 0;
     for (int i = 0; i < m_.num_feet(); ++i) {
-      lo[i] = m_.horizon - b[1];
-      hi[i] = m_.horizon - b[0];
+      const int nv = m_.motion[i].num_timing_vars();
+      if (nv == 0) continue;
+      for (int k = 0; k <= nv; ++k, ++row) {
+        // g = t_{k+1} - t_k without the constants: t_0 = 0 (k = 0), t_K = T (k = nv).
+        const double shift = (k == nv) ? m_.horizon : 0.0;
+        lo[row] = b[0] - shift;
+        hi[row] = b[1] - shift;
+      }
     }
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    int row = 0;
     for (int i = 0; i < m_.num_feet(); ++i) {
-      double s = 0;
-      for (int v : m_.motion[i].duration_vars()) s += x[v];
-      g[i] = s;
+      const auto& v = m_.motion[i].timing_vars();
+      const int nv = static_cast<int>(v.size());
+      if (nv == 0) continue;
+      for (int k = 0; k <= nv; ++k, ++row)
+        g[row] = (k < nv ? x[v[k]] : 0.0) - (k > 0 ? x[v[k - 1]] : 0.0);
     }
   }
 
   void Jacobian(const Eigen::VectorXd&, JacobianWriter& jac) const override {
-    for (int i = 0; i < m_.num_feet(); ++i)
-      for (int v : m_.motion[i].duration_vars()) jac.Add(i, v, 1.0);
+    int row = 0;
+    for (int i = 0; i < m_.num_feet(); ++i) {
+      const auto& v = m_.motion[i].timing_vars();
+      const int nv = static_cast<int>(v.size());
+      if (nv == 0) continue;
+      for (int k = 0; k <= nv; ++k, ++row) {
+        if (k < nv) jac.Add(row, v[k], 1.0);
+        if (k > 0) jac.Add(row, v[k - 1], -1.0);
+      }
+    }
   }
 
  private:
@@ -729,8 +755,8 @@ std::unique_ptr<ConstraintSet> MakeForceConstraint(const SrbdModel& m) {
 std::unique_ptr<ConstraintSet> MakeSwingConstraint(const SrbdModel& m) {
   return std::make_unique<SwingConstraint>(m);
 }
-std::unique_ptr<ConstraintSet> MakeTotalDurationConstraint(const SrbdModel& m) {
-  return std::make_unique<TotalDurationConstraint>(m);
+std::unique_ptr<ConstraintSet> MakePhaseDurationConstraint(const SrbdModel& m) {
+  return std::make_unique<PhaseDurationConstraint>(m);
 }
 
 }  // namespace towr

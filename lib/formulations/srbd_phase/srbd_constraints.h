@@ -46,7 +46,8 @@ std::unique_ptr<ConstraintSet> MakeForceConstraint(const SrbdModel& m);
 /// moving with the mean swing velocity (xy) [m], [m/s].
 std::unique_ptr<ConstraintSet> MakeSwingConstraint(const SrbdModel& m);
 
-/// Last phase of each foot within the duration bounds: T - hi <= sum of other phases <= T - lo.
-std::unique_ptr<ConstraintSet> MakeTotalDurationConstraint(const SrbdModel& m);
+/// Every phase of each foot with optimized timing within the duration bounds:
+/// lo <= t_{k+1} - t_k <= hi (switch times t, t_0 = 0, t_K = T) [s].
+std::unique_ptr<ConstraintSet> MakePhaseDurationConstraint(const SrbdModel& m);
 
 }  // namespace towr

@@ -239,17 +239,32 @@ void SrbdPhaseFormulation::AddVariables() {
     std::vector<double> start = {0};
     for (double d : fp.durations) start.push_back(start.back() + d);
 
-    // --- durations (shared by the foot's motion and force splines)
+    // --- switch times t_1 .. t_{K-1} (shared by the foot's motion and force splines).
+    // Bounds: what the duration bounds allow (k lo <= t_k <= T - (K-k) lo, and the same
+    // with hi), within switch_time_window of the initial switch time. The duration bounds
+    // themselves are the phase_durations rows.
     std::vector<int> dur_vars;
+    std::vector<double> t_lower, t_upper;
     if (p.gait.optimize_timing && fp.durations.size() > 1) {
       VariableSet v;
-      v.name = "durations_" + feet[i].name;
-      const int nd = static_cast<int>(fp.durations.size()) - 1;
+      v.name = "switch_times_" + feet[i].name;
+      const int K = static_cast<int>(fp.durations.size());
+      const int nd = K - 1;
+      const double lo = p.gait.phase_duration_bounds[0], hi = p.gait.phase_duration_bounds[1];
+      const double window = p.gait.switch_time_window;
       v.initial.resize(nd);
-      v.lower.setConstant(nd, p.gait.phase_duration_bounds[0]);
-      v.upper.setConstant(nd, p.gait.phase_duration_bounds[1]);
-      for (int k = 0; k < nd; ++k)
-        v.initial[k] = std::clamp(fp.durations[k], v.lower[k], v.upper[k]);
+      v.lower.resize(nd);
+      v.upper.resize(nd);
+      for (int k = 1; k < K; ++k) {
+        const double s_lo = std::max(k * lo, T - (K - k) * hi);
+        const double s_hi = std::max(s_lo, std::min(k * hi, T - (K - k) * lo));
+        const double c = std::clamp(start[k], s_lo, s_hi);
+        v.initial[k - 1] = c;
+        v.lower[k - 1] = std::max(s_lo, c - window);
+        v.upper[k - 1] = std::min(s_hi, c + window);
+        t_lower.push_back(v.lower[k - 1]);
+        t_upper.push_back(v.upper[k - 1]);
+      }
       const int offset = nlp_.AddVariables(v);
       for (int k = 0; k < nd; ++k) dur_vars.push_back(offset + k);
     }
@@ -375,9 +390,8 @@ void SrbdPhaseFormulation::AddVariables() {
       }
     }
     if (!dur_vars.empty()) {
-      const auto& b = p.gait.phase_duration_bounds;
-      mot.SetDurationVariables(dur_vars, b[0], b[1]);
-      frc.SetDurationVariables(dur_vars, b[0], b[1]);
+      mot.SetTimingVariables(dur_vars, t_lower, t_upper);
+      frc.SetTimingVariables(dur_vars, t_lower, t_upper);
     }
   }
 }
@@ -393,7 +407,7 @@ void SrbdPhaseFormulation::AddConstraints() {
   if (options_.swing_ends) nlp_.AddConstraint(MakeSwingEndsConstraint(m));
   nlp_.AddConstraint(MakeForceConstraint(m));
   if (options_.swing_shape) nlp_.AddConstraint(MakeSwingConstraint(m));
-  if (problem_.gait.optimize_timing) nlp_.AddConstraint(MakeTotalDurationConstraint(m));
+  if (problem_.gait.optimize_timing) nlp_.AddConstraint(MakePhaseDurationConstraint(m));
 }
 
 ContactSchedule SrbdPhaseFormulation::Schedule(const Eigen::VectorXd& x) const {
