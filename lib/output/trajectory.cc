@@ -3,7 +3,7 @@
 namespace towr {
 
 std::vector<std::string> TrajectoryColumns(const std::vector<std::string>& foot_names,
-                                           bool with_cop) {
+                                           bool with_cop, bool with_zmp) {
   std::vector<std::string> cols = {
       "t",       "base_x",   "base_y",   "base_z",   "base_roll", "base_pitch", "base_yaw",
       "base_vx", "base_vy",  "base_vz",  "base_wx",  "base_wy",   "base_wz",    "base_ax",
@@ -16,6 +16,10 @@ std::vector<std::string> TrajectoryColumns(const std::vector<std::string>& foot_
   if (with_cop) {
     cols.push_back("cop_x");
     cols.push_back("cop_y");
+  }
+  if (with_zmp) {
+    cols.push_back("zmp_x");
+    cols.push_back("zmp_y");
   }
   return cols;
 }

@@ -26,6 +26,8 @@ struct TrajectorySample {
   std::vector<FootSample> feet;                          ///< robot order
   bool has_cop = false;                                  ///< zmp_* formulations
   Eigen::Vector2d cop = Eigen::Vector2d::Zero();         ///< [m]
+  bool has_zmp = false;                                  ///< zmp_footholds: ZMP of the LIPM
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();         ///< [m] r - h/g r''
 };
 
 /// One row of phases.csv.
@@ -45,8 +47,9 @@ struct Trajectory {
   std::vector<PhaseRecord> phases;
 };
 
-/// The trajectory.csv column names, in order (a contract, SPEC §8).
+/// The trajectory.csv column names, in order (a contract, SPEC §8); zmp_x, zmp_y last
+/// if with_zmp (zmp_footholds).
 std::vector<std::string> TrajectoryColumns(const std::vector<std::string>& foot_names,
-                                           bool with_cop);
+                                           bool with_cop, bool with_zmp = false);
 
 }  // namespace towr

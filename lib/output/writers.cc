@@ -254,7 +254,8 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
 
 std::string TrajectoryToCsv(const Trajectory& traj) {
   const bool with_cop = !traj.samples.empty() && traj.samples.front().has_cop;
-  const std::vector<std::string> cols = TrajectoryColumns(traj.foot_names, with_cop);
+  const bool with_zmp = !traj.samples.empty() && traj.samples.front().has_zmp;
+  const std::vector<std::string> cols = TrajectoryColumns(traj.foot_names, with_cop, with_zmp);
   std::string out;
   out.reserve(cols.size() * 14 * (traj.samples.size() + 1));
   AppendHeader(out, cols);
@@ -281,6 +282,10 @@ std::string TrajectoryToCsv(const Trajectory& traj) {
     if (with_cop) {
       row.push_back(s.cop.x());
       row.push_back(s.cop.y());
+    }
+    if (with_zmp) {
+      row.push_back(s.zmp.x());
+      row.push_back(s.zmp.y());
     }
     AppendRow(out, row);
   }
@@ -371,7 +376,8 @@ Trajectory ParseTrajectoryCsv(const std::string& text, const std::string& displa
     }
   }
   const bool with_cop = table.Has("cop_x");
-  const std::vector<std::string> cols = TrajectoryColumns(traj.foot_names, with_cop);
+  const bool with_zmp = table.Has("zmp_x");
+  const std::vector<std::string> cols = TrajectoryColumns(traj.foot_names, with_cop, with_zmp);
   std::vector<size_t> idx;
   idx.reserve(cols.size());
   for (const auto& c : cols) idx.push_back(table.Column(c));
@@ -403,6 +409,11 @@ Trajectory ParseTrajectoryCsv(const std::string& text, const std::string& displa
     if (with_cop) {
       s.cop.x() = next();
       s.cop.y() = next();
+    }
+    s.has_zmp = with_zmp;
+    if (with_zmp) {
+      s.zmp.x() = next();
+      s.zmp.y() = next();
     }
   }
   return traj;

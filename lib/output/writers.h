@@ -32,9 +32,10 @@ std::string PhasesToCsv(const Trajectory& traj);
 std::string SummaryToJson(const SolveSummary& summary, const VerifyReport* verify);
 
 /// Reads trajectory.csv. Foot names are inferred from the `*_contact` columns in order;
-/// cop is read if a `cop_x` column exists. Columns are found by name (order free, extra columns
-/// ignored). Throws std::runtime_error naming the file, line and column on malformed input
-/// (wrong field count, a field that is not a number, a missing or duplicated column).
+/// cop is read if a `cop_x` column exists, zmp if `zmp_x` does. Columns are found by name
+/// (order free, extra columns ignored). Throws std::runtime_error naming the file, line and
+/// column on malformed input (wrong field count, a field that is not a number, a missing or
+/// duplicated column).
 Trajectory ReadTrajectoryCsv(const std::string& path);
 /// Same from text; `display_name` is used in messages.
 Trajectory ParseTrajectoryCsv(const std::string& text, const std::string& display_name);

@@ -77,6 +77,24 @@ struct OutputConfig {
   RenderConfig render;
 };
 
+/// Settings of the zmp_footholds formulation (thesis ch. 3), YAML block `zmp_footholds`.
+/// Only read when formulation is zmp_footholds (docs/formulation-zmp-footholds.md).
+struct ZmpFootholdsConfig {
+  double max_step_length = 0.25;          ///< [m] largest body advance per step cycle
+  double max_body_shift = 0.1;            ///< [m] goal distances up to this: no steps
+  double initial_stance_duration = 1.5;   ///< [s] four-leg stance before the first step
+  double step_duration = 0.7;             ///< [s] duration of each step (one foot swinging)
+  double margin = 0.08;                   ///< [m] ZMP distance inside the support polygon
+  double dt_zmp = 0.2;                    ///< [s] largest spacing of the ZMP constraint
+  double dt_reachability = 0.3;           ///< [s] largest spacing of the reachability disc
+  bool reach_radius_nominal = true;       ///< radius = smaller xy range-of-motion half-extent
+  double reach_radius = 0.2;              ///< [m] foothold deviation from nominal allowed
+  bool walking_height_nominal = true;     ///< height = robot nominal standing height
+  double walking_height = 0.58;           ///< [m] CoM height above the terrain
+  double swing_height = 0.08;             ///< [m] apex of the (not optimized) swing profile
+  std::vector<std::string> step_sequence = {"LH", "LF", "RH", "RF"};  ///< lateral walk
+};
+
 /// The fully resolved task. After LoadProblem every field holds its final value.
 struct Problem {
   std::string name;
@@ -91,6 +109,7 @@ struct Problem {
   Discretization discretization;
   SolverConfig solver;
   OutputConfig output;
+  ZmpFootholdsConfig zmp_footholds;    ///< formulation zmp_footholds only
 };
 
 /// Replaces "nominal" base z and nominal feet by numbers, using the terrain:

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "formulations/zmp_footholds/phase_planner.h"
 #include "gait/gait.h"
 #include "problem/did_you_mean.h"
 #include "robots/robot_presets.h"
@@ -772,7 +773,8 @@ void CheckTerrainBuilds(const At& at, const TerrainConfig& config) {
 
 const std::vector<std::string> kTopKeys = {"name",    "formulation",    "robot", "terrain",
                                            "duration", "initial",       "goal",  "gait",
-                                           "discretization", "solver", "output"};
+                                           "discretization", "solver", "output",
+                                           "zmp_footholds"};
 const std::vector<std::string> kBaseKeys = {"pos", "rpy", "lin_vel", "ang_vel"};
 const std::vector<std::string> kFreeCoords = {"x", "y", "z", "roll", "pitch", "yaw"};
 const std::vector<std::string> kGaitKeys = {"pattern", "steps_per_foot", "optimize_timing",
@@ -1069,6 +1071,68 @@ void ReadOutput(const At& at, OutputConfig* o) {
   if (const At a = Child(render, "height"); a.present) r.height = ReadEvenSize(a);
 }
 
+// zmp_footholds block (formulation zmp_footholds only; docs/yaml-reference.md).
+const std::vector<std::string> kZmpFootholdsKeys = {
+    "max_step_length", "max_body_shift", "initial_stance_duration", "step_duration", "margin",
+    "dt_zmp", "dt_reachability", "reach_radius", "walking_height", "swing_height",
+    "step_sequence"};
+
+/// A positive number [m], or `nominal` (sets *nominal).
+void ReadPositiveOrNominal(const At& at, double* value, bool* nominal) {
+  if (at.node.IsScalar() && at.node.Scalar() == "nominal") {
+    *nominal = true;
+    return;
+  }
+  if (!at.node.IsScalar()) Fail(at, "expected a number > 0 or 'nominal', got " + Describe(at));
+  double v = 0;
+  if (!YAML::convert<double>::decode(at.node, v)) {
+    Fail(at, "expected a number > 0 or 'nominal', got " + Describe(at));
+  }
+  *value = ReadPositive(at);
+  *nominal = false;
+}
+
+void ReadZmpFootholds(const At& at, const Problem& p, ZmpFootholdsConfig* c) {
+  if (!at.present) return;
+  if (p.formulation != Formulation::kZmpFootholds) {
+    FailAtKey(at, "applies only to formulation zmp_footholds; this task uses " +
+                      FormulationName(p.formulation));
+  }
+  CheckMap(at, kZmpFootholdsKeys);
+  if (const At a = Child(at, "max_step_length"); a.present) c->max_step_length = ReadPositive(a);
+  if (const At a = Child(at, "max_body_shift"); a.present) c->max_body_shift = ReadNonNegative(a);
+  if (const At a = Child(at, "initial_stance_duration"); a.present) {
+    c->initial_stance_duration = ReadPositive(a);
+  }
+  if (const At a = Child(at, "step_duration"); a.present) c->step_duration = ReadPositive(a);
+  if (const At a = Child(at, "margin"); a.present) c->margin = ReadNonNegative(a);
+  if (const At a = Child(at, "dt_zmp"); a.present) c->dt_zmp = ReadPositive(a);
+  if (const At a = Child(at, "dt_reachability"); a.present) c->dt_reachability = ReadPositive(a);
+  if (const At a = Child(at, "reach_radius"); a.present) {
+    ReadPositiveOrNominal(a, &c->reach_radius, &c->reach_radius_nominal);
+  }
+  if (const At a = Child(at, "walking_height"); a.present) {
+    ReadPositiveOrNominal(a, &c->walking_height, &c->walking_height_nominal);
+  }
+  if (const At a = Child(at, "swing_height"); a.present) c->swing_height = ReadNonNegative(a);
+  if (const At a = Child(at, "step_sequence"); a.present) {
+    if (!a.node.IsSequence() || a.node.size() == 0) {
+      Fail(a, "expected a list of foot names (e.g. [LH, LF, RH, RF]), got " + Describe(a));
+    }
+    const std::vector<std::string> names = FootNames(p.robot);
+    c->step_sequence.clear();
+    for (size_t i = 0; i < a.node.size(); ++i) {
+      const At e = Element(a, i);
+      const std::string name = names[ReadChoice(e, names, "foot")];
+      if (std::find(c->step_sequence.begin(), c->step_sequence.end(), name) !=
+          c->step_sequence.end()) {
+        Fail(e, "foot '" + name + "' appears twice; each foot steps once per cycle");
+      }
+      c->step_sequence.push_back(name);
+    }
+  }
+}
+
 /// A problem name also names its result directory: no path separators, not "." or "..".
 std::string ReadProblemName(const At& at) {
   const std::string name = ReadText(at);
@@ -1115,6 +1179,9 @@ Problem ReadProblem(const YAML::Node& doc, const Source& src, const std::string&
   ReadDiscretization(Child(root, "discretization"), &p.discretization);
   ReadSolver(Child(root, "solver"), &p.solver);
   ReadOutput(Child(root, "output"), &p.output);
+  ReadZmpFootholds(Child(root, "zmp_footholds"), p, &p.zmp_footholds);
+  // zmp_footholds: the phase planner sets the horizon (docs/formulation-zmp-footholds.md).
+  if (p.formulation == Formulation::kZmpFootholds) p.duration = PlannedHorizon(p);
   return p;
 }
 
@@ -1298,6 +1365,26 @@ YAML::Node ProblemToNode(const Problem& p) {
   render["height"] = p.output.render.height;
   output["render"] = Flow(render);
   n["output"] = output;
+  if (p.formulation == Formulation::kZmpFootholds) {
+    const ZmpFootholdsConfig& c = p.zmp_footholds;
+    YAML::Node z(YAML::NodeType::Map);
+    z["max_step_length"] = Num(c.max_step_length);
+    z["max_body_shift"] = Num(c.max_body_shift);
+    z["initial_stance_duration"] = Num(c.initial_stance_duration);
+    z["step_duration"] = Num(c.step_duration);
+    z["margin"] = Num(c.margin);
+    z["dt_zmp"] = Num(c.dt_zmp);
+    z["dt_reachability"] = Num(c.dt_reachability);
+    z["reach_radius"] = c.reach_radius_nominal ? YAML::Node(std::string("nominal"))
+                                               : Num(c.reach_radius);
+    z["walking_height"] = c.walking_height_nominal ? YAML::Node(std::string("nominal"))
+                                                   : Num(c.walking_height);
+    z["swing_height"] = Num(c.swing_height);
+    YAML::Node seq(YAML::NodeType::Sequence);
+    for (const auto& name : c.step_sequence) seq.push_back(name);
+    z["step_sequence"] = Flow(seq);
+    n["zmp_footholds"] = z;
+  }
   return n;
 }
 
