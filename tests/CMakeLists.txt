@@ -23,6 +23,23 @@ foreach(name ${E2E_PROBLEMS})
   set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 600)
 endforeach()
 
+# zmp_footholds (thesis ch. 3): the four tasks of thesis Table 3.1, milliseconds each.
+set(E2E_FOOTHOLDS_PROBLEMS footholds_stance footholds_side footholds_forward footholds_backward)
+foreach(name ${E2E_FOOTHOLDS_PROBLEMS})
+  add_test(NAME e2e_${name}
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                   -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/${name}.yaml
+                   -DOUT=${CMAKE_BINARY_DIR}/e2e/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_solve.cmake)
+  set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 120)
+endforeach()
+# The resolved problem.yaml of a zmp_footholds result reproduces it byte for byte.
+add_test(NAME e2e_reproducible_footholds_forward
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/footholds_forward.yaml
+                 -DOUT=${CMAKE_BINARY_DIR}/e2e/reproducible_footholds_forward
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.cmake)
+set_tests_properties(e2e_reproducible_footholds_forward PROPERTIES TIMEOUT 120)
+
 # ANYmal across TOWR's chimney (a 72 degree wall over a pit, friction 0.5) is impossible:
 # the solve must end within its time limit, exit 1, converged: false, and say so.
 add_test(NAME e2e_impossible_anymal_chimney

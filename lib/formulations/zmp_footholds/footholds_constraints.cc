@@ -271,6 +271,15 @@ std::unique_ptr<ConstraintSet> MakeReachabilityConstraint(const FootholdsModel& 
       if (i == m.plan.phases[in.phase].swing_foot) continue;
       rows.push_back({in.phase, i, m.foothold_of[in.phase][i], in.t});
     }
+    // The foot that lifts off at the end of this phase, at its lift-off (the other feet are
+    // checked at the start of the next phase, with the same CoM by continuity).
+    const int next = in.phase + 1;
+    const double duration = m.plan.phases[in.phase].duration;
+    const bool last_instant = in.t + duration / std::ceil(duration / dt - 1e-9) > duration - 1e-9;
+    if (last_instant && next < m.n_phases()) {
+      const int lifting = m.plan.phases[next].swing_foot;
+      rows.push_back({in.phase, lifting, m.foothold_of[in.phase][lifting], duration});
+    }
   }
   const int last = m.n_phases() - 1;
   for (int i = 0; i < m.n_feet; ++i) {

@@ -27,8 +27,9 @@ std::unique_ptr<ConstraintSet> MakeComFinalConstraint(const FootholdsModel& m,
 std::unique_ptr<ConstraintSet> MakeZmpSupportConstraint(const FootholdsModel& m, double dt);
 
 /// Reachability disc (3.7), "reachability": |p_i - r(t_k) - p_nominal_i|^2 <= r^2 [m^2] for
-/// every stance foot at the instants of PhaseInstants(dt, without ends), and for every foot on
-/// its final foothold at T.
+/// every stance foot at the instants of PhaseInstants(dt, without ends), for the foot that
+/// lifts off at the end of a phase at that instant, and for every foot on its final foothold
+/// at T.
 std::unique_ptr<ConstraintSet> MakeReachabilityConstraint(const FootholdsModel& m, double dt);
 
 /// Acceleration cost (3.3): J = sum_j int_0^T_j |r_j''(t)|^2 dt  [m^2/s^3], exact (a
