@@ -136,7 +136,8 @@ TEST(ZmpFootholdsGeometry, SignedDistanceIsTheNormalizedLineEquation) {
 }
 
 TEST(ZmpFootholdsGeometry, WeightsReproduceInsidePointsAndProjectOutsideOnes) {
-  const std::vector<Eigen::Vector2d> quad = {{-0.3, -0.3}, {0.35, -0.28}, {0.3, 0.3}, {-0.32, 0.29}};
+  const std::vector<Eigen::Vector2d> quad = {
+      {-0.3, -0.3}, {0.35, -0.28}, {0.3, 0.3}, {-0.32, 0.29}};
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-0.25, 0.25);
   for (int k = 0; k < 50; ++k) {

@@ -129,7 +129,9 @@ class ReachabilityConstraint : public ConstraintSet {
     double t;
   };
   ReachabilityConstraint(const FootholdsModel& m, std::vector<Row> rows)
-      : ConstraintSet("reachability", static_cast<int>(rows.size())), m_(m), rows_(std::move(rows)) {}
+      : ConstraintSet("reachability", static_cast<int>(rows.size())),
+        m_(m),
+        rows_(std::move(rows)) {}
 
   void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
     lo.setConstant(-kInf);

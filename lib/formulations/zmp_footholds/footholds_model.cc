@@ -49,7 +49,8 @@ FootholdsModel::FootholdsModel(StepPlan step_plan, std::vector<Eigen::Vector2d> 
     Eigen::Matrix4d gram;
     for (int k = 2; k < 6; ++k)
       for (int l = 2; l < 6; ++l) {
-        gram(k - 2, l - 2) = k * (k - 1) * l * (l - 1) / ((k + l - 3) * std::pow(phase.duration, 3));
+        gram(k - 2, l - 2) =
+            k * (k - 1) * l * (l - 1) / ((k + l - 3) * std::pow(phase.duration, 3));
       }
     const Eigen::Matrix4d lower = gram.llt().matrixL();
     Eigen::Matrix<double, 6, 6> t = Eigen::Matrix<double, 6, 6>::Zero();

@@ -57,7 +57,9 @@ double SignedEdgeDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 double InsideDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
   double best = std::numeric_limits<double>::infinity();
   const size_t n = poly.size();
-  for (size_t i = 0; i < n; ++i) best = std::min(best, SignedEdgeDistance(poly[i], poly[(i + 1) % n], q));
+  for (size_t i = 0; i < n; ++i) {
+    best = std::min(best, SignedEdgeDistance(poly[i], poly[(i + 1) % n], q));
+  }
   return best;
 }
 
