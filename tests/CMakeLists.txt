@@ -40,3 +40,23 @@ add_test(NAME e2e_reproducible_hyq_walk_flat
                  -DOUT=${CMAKE_BINARY_DIR}/e2e/reproducible_hyq_walk_flat
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.cmake)
 set_tests_properties(e2e_reproducible_hyq_walk_flat PROPERTIES TIMEOUT 300)
+
+# Batch and golden files (docs/batch-and-golden.md). The goldens are made and compared with
+# one OpenBLAS kernel pinned, so that they do not depend on the CPU's own kernel choice.
+set(GOLDEN_PROBLEMS hopper_flat biped_walk_flat hyq_walk_flat hyq_trot_flat anymal_flat anymal_slope)
+add_test(NAME golden_public_set
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli> -DSOURCE=${CMAKE_SOURCE_DIR}
+                 "-DNAMES=${GOLDEN_PROBLEMS}" -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden
+                 -DOUT=${CMAKE_BINARY_DIR}/golden -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_golden.cmake)
+set_tests_properties(golden_public_set PROPERTIES TIMEOUT 900 ENVIRONMENT OPENBLAS_CORETYPE=Nehalem)
+
+# batch -j 2 gives byte-identical results to the sequential solves of the e2e tests.
+foreach(name hopper_flat biped_walk_flat hyq_walk_flat hyq_trot_flat)
+  set_tests_properties(e2e_${name} PROPERTIES FIXTURES_SETUP e2e_results)
+endforeach()
+add_test(NAME batch_deterministic
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli> -DSOURCE=${CMAKE_SOURCE_DIR}
+                 "-DNAMES=hopper_flat;biped_walk_flat;hyq_walk_flat;hyq_trot_flat"
+                 -DREFERENCE=${CMAKE_BINARY_DIR}/e2e -DOUT=${CMAKE_BINARY_DIR}/batch_deterministic
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_batch_deterministic.cmake)
+set_tests_properties(batch_deterministic PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED e2e_results)

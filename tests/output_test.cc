@@ -312,6 +312,8 @@ SolveSummary MakeSummary() {
   s.n_variables = 1234;
   s.n_constraints = 987;
   s.max_constraint_violation = 1e-7;
+  s.n_jacobian_nonzeros = 5678;
+  s.eval_time_s = 0.125;
   s.formulation = "srbd_phase";
   s.robot = "biped";
   s.terrain = "gap";
@@ -335,6 +337,7 @@ TEST(SummaryJson, HasEveryKeyInOrder) {
   const std::vector<std::string> top = {
       "status",        "converged",   "iterations",    "objective",
       "solve_time_s",  "n_variables", "n_constraints", "max_constraint_violation",
+      "n_jacobian_nonzeros", "eval_time_s",
       "formulation",   "robot",       "terrain",       "towr_cli_version",
       "ipopt_version", "message",     "verify"};
   std::vector<std::string> keys;
@@ -389,6 +392,8 @@ TEST(SummaryJson, NullVerifyAndRoundTrip) {
   EXPECT_EQ(back.n_variables, 1234);
   EXPECT_EQ(back.n_constraints, 987);
   EXPECT_DOUBLE_EQ(back.max_constraint_violation, 1e-7);
+  EXPECT_EQ(back.n_jacobian_nonzeros, 5678);
+  EXPECT_DOUBLE_EQ(back.eval_time_s, 0.125);
   EXPECT_EQ(back.ipopt_version, "3.11.9");
   EXPECT_EQ(back.message, "solved in 42 iterations");
   EXPECT_TRUE(back_v.passed);

@@ -14,6 +14,8 @@ struct SolveSummary {
   int n_variables = 0;                   ///< [-] NLP decision variables
   int n_constraints = 0;                 ///< [-] NLP constraint rows
   double max_constraint_violation = 0;   ///< [-] max |g - bounds| at the solution
+  int n_jacobian_nonzeros = 0;           ///< [-] constraint Jacobian structure entries
+  double eval_time_s = 0;                ///< [s] of solve_time_s spent in our function/Jacobian evaluations
   std::string formulation;               ///< e.g. "srbd_phase"
   std::string robot;                     ///< robot name
   std::string terrain;                   ///< terrain type name

@@ -320,6 +320,8 @@ std::string SummaryToJson(const SolveSummary& s, const VerifyReport* v) {
   j["n_variables"] = s.n_variables;
   j["n_constraints"] = s.n_constraints;
   j["max_constraint_violation"] = Num(s.max_constraint_violation);
+  j["n_jacobian_nonzeros"] = s.n_jacobian_nonzeros;
+  j["eval_time_s"] = Num(s.eval_time_s);
   j["formulation"] = s.formulation;
   j["robot"] = s.robot;
   j["terrain"] = s.terrain;
@@ -465,6 +467,9 @@ SolveSummary ReadSummaryJson(const std::string& path, VerifyReport* verify) {
   s.n_variables = GetInt(j, "n_variables", path);
   s.n_constraints = GetInt(j, "n_constraints", path);
   s.max_constraint_violation = GetNumber(j, "max_constraint_violation", path);
+  // Added after the first results were written: optional when reading.
+  if (j.contains("n_jacobian_nonzeros")) s.n_jacobian_nonzeros = GetInt(j, "n_jacobian_nonzeros", path);
+  s.eval_time_s = j.contains("eval_time_s") ? GetNumber(j, "eval_time_s", path) : kNaN;
   s.formulation = GetString(j, "formulation", path);
   s.robot = GetString(j, "robot", path);
   s.terrain = GetString(j, "terrain", path);

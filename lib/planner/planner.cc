@@ -28,6 +28,8 @@ void FillSummary(PlanResult& result, int n_variables, int n_constraints) {
   s.n_variables = n_variables;
   s.n_constraints = n_constraints;
   s.max_constraint_violation = result.solver.max_violation;
+  s.n_jacobian_nonzeros = result.n_jacobian_nonzeros;
+  s.eval_time_s = result.solver.eval_time_s;
   s.formulation = FormulationName(result.problem.formulation);
   s.robot = result.problem.robot.name;
   s.terrain = TerrainTypeName(result.problem.terrain.type);

@@ -1,0 +1,55 @@
+# towr-cli problem, fully resolved: every key explicit (docs/yaml-reference.md)
+name: anymal_slope
+formulation: srbd_phase
+robot:
+  name: anymal
+  mass: 29.5
+  inertia: [[0.946438, -0.000938112, 0.00595386], [-0.000938112, 1.94478, 0.00146328], [0.00595386, 0.00146328, 2.01835]]
+  feet:
+    - {name: LF, nominal: [0.34, 0.19, -0.42]}
+    - {name: RF, nominal: [0.34, -0.19, -0.42]}
+    - {name: LH, nominal: [-0.34, 0.19, -0.42]}
+    - {name: RH, nominal: [-0.34, -0.19, -0.42]}
+  range_of_motion: [0.15, 0.1, 0.1]
+  max_normal_force: 1000
+  foot_vertices: [[0, 0]]
+  visual: {leg_lengths: [0.25, 0.25], body_size: [0.6, 0.3, 0.15], mesh: ~, mesh_scale: 1, mesh_offset: [0, 0, 0]}
+terrain:
+  type: slope
+  start: 1
+  up_length: 1
+  down_length: 1
+  height: 0.7
+  friction: 0.5
+duration: 2.4
+initial:
+  base: {pos: [0, 0, 0.42], rpy: [0, 0, 0], lin_vel: [0, 0, 0], ang_vel: [0, 0, 0]}
+  feet:
+    LF: [0.34, 0.19, 0]
+    RF: [0.34, -0.19, 0]
+    LH: [-0.34, 0.19, 0]
+    RH: [-0.34, -0.19, 0]
+goal:
+  base: {pos: [2.1, 0, 1.0499999999999998], rpy: [0, 0, 0], lin_vel: [0, 0, 0], ang_vel: [0, 0, 0]}
+  free: [z]
+gait:
+  pattern: walk
+  steps_per_foot: 4
+  optimize_timing: false
+  phase_duration_bounds: [0.1, 2]
+discretization:
+  base_poly_duration: 0.025
+  dt_dynamics: 0.025
+  dt_range_of_motion: 0.05
+  polys_per_swing: 2
+  polys_per_stance_force: 3
+solver:
+  max_iter: 3000
+  max_cpu_time: 60
+  tol: 0.0001
+  hessian: limited-memory
+  linear_solver: mumps
+  print_level: 0
+output:
+  sample_dt: 0.01
+  render: {frames: true, video: true, fps: 30, width: 960, height: 540}

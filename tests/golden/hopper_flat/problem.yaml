@@ -1,0 +1,46 @@
+# towr-cli problem, fully resolved: every key explicit (docs/yaml-reference.md)
+name: hopper_flat
+formulation: srbd_phase
+robot:
+  name: monoped
+  mass: 20
+  inertia: [[1.2, 0, 0.2], [0, 5.5, 0.01], [0.2, 0.01, 6]]
+  feet:
+    - {name: F, nominal: [0, 0, -0.58]}
+  range_of_motion: [0.25, 0.15, 0.2]
+  max_normal_force: 1000
+  foot_vertices: [[0, 0]]
+  visual: {leg_lengths: [0.3, 0.3], body_size: [0.3, 0.3, 0.2], mesh: ~, mesh_scale: 1, mesh_offset: [0, 0, 0]}
+terrain:
+  type: flat
+  height: 0
+  friction: 0.5
+duration: 2.4
+initial:
+  base: {pos: [0, 0, 0.58], rpy: [0, 0, 0], lin_vel: [0, 0, 0], ang_vel: [0, 0, 0]}
+  feet:
+    F: [0, 0, 0]
+goal:
+  base: {pos: [1, 0, 0.58], rpy: [0, 0, 0], lin_vel: [0, 0, 0], ang_vel: [0, 0, 0]}
+  free: [z]
+gait:
+  pattern: hop
+  steps_per_foot: 4
+  optimize_timing: false
+  phase_duration_bounds: [0.1, 2]
+discretization:
+  base_poly_duration: 0.025
+  dt_dynamics: 0.025
+  dt_range_of_motion: 0.05
+  polys_per_swing: 2
+  polys_per_stance_force: 3
+solver:
+  max_iter: 3000
+  max_cpu_time: 60
+  tol: 0.0001
+  hessian: limited-memory
+  linear_solver: mumps
+  print_level: 0
+output:
+  sample_dt: 0.01
+  render: {frames: true, video: true, fps: 30, width: 960, height: 540}
