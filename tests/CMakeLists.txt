@@ -60,3 +60,10 @@ add_test(NAME batch_deterministic
                  -DREFERENCE=${CMAKE_BINARY_DIR}/e2e -DOUT=${CMAKE_BINARY_DIR}/batch_deterministic
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_batch_deterministic.cmake)
 set_tests_properties(batch_deterministic PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED e2e_results)
+
+# The GNU Parallel and Slurm recipes of docs/batch-and-golden.md, run on this machine.
+add_test(NAME batch_fanout_recipes
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli> -DSOURCE=${CMAKE_SOURCE_DIR}
+                 "-DNAMES=hopper_flat;hyq_walk_flat" -DOUT=${CMAKE_BINARY_DIR}/fanout_recipes
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_recipes.cmake)
+set_tests_properties(batch_fanout_recipes PROPERTIES TIMEOUT 300)

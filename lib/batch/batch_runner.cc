@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <chrono>
 #include <csignal>
 #include <cstring>
@@ -88,7 +89,9 @@ void FinishRow(BatchRow& row, const fs::path& dir, int wait_status, bool timed_o
   if (WIFSIGNALED(wait_status)) {
     const int sig = WTERMSIG(wait_status);
     row.status = timed_out ? batch_status::kTimeout : batch_status::kKilled;
-    row.note = timed_out ? "killed after the per-problem timeout of " + std::to_string(timeout_s) +
+    char limit[32];
+    std::snprintf(limit, sizeof(limit), "%g", timeout_s);
+    row.note = timed_out ? std::string("killed after the per-problem timeout of ") + limit +
                                " s (" + SignalName(sig) + ")"
                          : "worker killed by " + SignalName(sig) + "; no result";
     return;
