@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
 """Benchmark: solves problems several times and prints a Markdown table.
 
-Usage: tests/bench/bench.py [--cli build/towr-cli] [--runs 5] [--out DIR] [PROBLEM.yaml ...]
+Usage: tests/bench/bench.py [--cli build/towr-cli] [--runs 5] [--out DIR] [--save FILE.md]
+                            [--set key=value ...] [PROBLEM.yaml ...]
 (default: every problems/*.yaml). Each run writes a result directory under --out; the table
-uses summary.json (iterations, sizes, solve time, verify). Median/min/max over the runs.
-Solve time is Ipopt's wall time as reported by towr-cli; never use this in a unit test.
+uses summary.json (iterations, sizes, Jacobian non-zeros, solve time, evaluation time, verify).
+Median/min/max over the runs. Solve time is Ipopt's wall time as reported by towr-cli (both
+planner stages); "eval [%]" is the share of it spent in towr-cli's own function and Jacobian
+callbacks (summary.json eval_time_s), "Ipopt [%]" the rest (Ipopt's linear algebra, MUMPS,
+L-BFGS). Runs are sequential; never use this in a unit test. --save writes the table with the
+command, commit and date to FILE.md (keep the output of each run you report).
 """
 import argparse
+import datetime
 import glob
 import json
 import os
@@ -24,6 +30,7 @@ def main():
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "bench"))
     ap.add_argument("--set", action="append", default=[], help="passed on as --set")
+    ap.add_argument("--save", help="also write the table (with command, commit, date) to this file")
     args = ap.parse_args()
     problems = args.problems or sorted(glob.glob(os.path.join(ROOT, "problems", "*.yaml")))
 
@@ -46,29 +53,50 @@ def main():
             print(f"{name} run {k + 1}/{args.runs}: exit {rc}", file=sys.stderr)
         ok = [s for _, s in runs if s]
         if not ok:
-            rows.append([name, "error", "", "", "", "", "", "", ""])
+            rows.append([name, "error"] + [""] * 11)
             continue
         t = [s["solve_time_s"] for s in ok]
+        its = sorted({s["iterations"] for s in ok})
         it = ok[0]["iterations"]
         conv = all(s["converged"] for s in ok)
-        ver = all(s["verify"]["passed"] for s in ok)
+        ver = all(s["verify"] and s["verify"]["passed"] for s in ok)
+        nnz = ok[0].get("n_jacobian_nonzeros")
+        shares = [s["eval_time_s"] / s["solve_time_s"] for s in ok
+                  if s.get("eval_time_s") is not None and s["solve_time_s"]]
+        share = statistics.median(shares) * 100 if shares else None
         rows.append([
             name,
             "yes" if conv else "no",
             "pass" if ver else "FAIL",
-            str(it),
+            str(it) if len(its) == 1 else f"{its[0]}-{its[-1]}",
             str(ok[0]["n_variables"]),
             str(ok[0]["n_constraints"]),
+            str(nnz) if nnz is not None else "",
             f"{statistics.median(t):.3f}",
             f"{min(t):.3f} / {max(t):.3f}",
             f"{statistics.median(t) / max(it, 1) * 1000:.1f}",
+            f"{share:.1f}" if share is not None else "",
+            f"{100 - share:.1f}" if share is not None else "",
+            str(len(ok)),
         ])
     head = ["problem", "converged", "verify", "iterations", "variables", "constraints",
-            "median solve [s]", "min / max [s]", "ms / iteration"]
-    print("| " + " | ".join(head) + " |")
-    print("|" + "---|" * len(head))
-    for r in rows:
-        print("| " + " | ".join(r) + " |")
+            "Jacobian nnz", "median solve [s]", "min / max [s]", "ms / iteration", "eval [%]",
+            "Ipopt [%]", "runs"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    print("\n".join(lines))
+    if args.save:
+        try:
+            commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
+                                    capture_output=True, text=True).stdout.strip()
+        except OSError:
+            commit = "?"
+        with open(args.save, "w") as f:
+            f.write(f"# Benchmark {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC "
+                    f"(commit {commit or '?'}, {os.cpu_count()} cores)\n\n")
+            f.write("Command: `" + " ".join(["tests/bench/bench.py"] + sys.argv[1:]) + "`\n\n")
+            f.write("\n".join(lines) + "\n")
+        print(f"saved to {args.save}", file=sys.stderr)
 
 
 if __name__ == "__main__":
