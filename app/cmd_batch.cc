@@ -105,18 +105,18 @@ Command AddBatchCommand(CLI::App& parent) {
   sub->add_option("INPUT", opt->inputs,
                   "Problem YAML files (or, with --merge, batch or result directories)")
       ->required();
-  sub->add_option("-j,--jobs", opt->jobs, "Worker processes at a time (default 1)")
+  CLI::Option* jobs = sub->add_option("-j,--jobs", opt->jobs, "Worker processes at a time (default 1)")
       ->check(CLI::Range(1, 1024));
   sub->add_option("-o,--output", opt->out_dir,
                   "Output directory: DIR/<name>/ per problem, DIR/summary.csv, DIR/summary.md "
                   "(default results/batch)")
       ->type_name("DIR");
-  sub->add_option("--timeout", opt->timeout_s,
+  CLI::Option* timeout = sub->add_option("--timeout", opt->timeout_s,
                   "Wall-time limit per problem in seconds; the worker is killed after it "
                   "(default: none; solver.max_cpu_time still applies)")
       ->check(CLI::PositiveNumber)
       ->type_name("SECONDS");
-  sub->add_flag("--resume", opt->resume,
+  CLI::Option* resume = sub->add_flag("--resume", opt->resume,
                 "Keep problems whose result directory is complete (summary.json written) "
                 "instead of solving them again");
   CLI::Option* set = sub->add_option("--set", opt->overrides,
@@ -127,7 +127,7 @@ Command AddBatchCommand(CLI::App& parent) {
       "--merge", opt->merge,
       "Join summaries made elsewhere: INPUT are batch directories (summary.csv), solve result "
       "directories, or directories of result directories; writes DIR/summary.csv and .md");
-  merge->excludes(set);
+  for (CLI::Option* o : {set, jobs, timeout, resume}) merge->excludes(o);
   sub->add_flag("-q,--quiet", opt->quiet, "No progress and no table (failures still on stderr)");
   sub->footer(
       "Each problem is solved by its own process ('towr-cli solve PROBLEM -o DIR/<name>\n"

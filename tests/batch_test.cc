@@ -290,6 +290,23 @@ TEST_F(BatchRunnerTest, EveryOutcomeStaysInItsOwnRow) {
   EXPECT_NE(md.find("8 problems: 2 ok"), std::string::npos) << md;
 }
 
+TEST_F(BatchRunnerTest, SummaryIsRewrittenAfterEveryProblem) {
+  BatchOptions o = Options(1);
+  o.timeout_s = 1;
+  std::vector<std::string> seen;
+  RunBatch({Problem("ok_a"), Problem("hang_b")}, o, [&](const BatchEvent& e) {
+    if (e.kind == BatchEvent::Kind::kStarted && e.done == 1) {
+      for (const BatchRow& r : ReadBatchCsv((dir_ / "out" / "summary.csv").string())) {
+        seen.push_back(r.status);
+      }
+    }
+  });
+  EXPECT_EQ(seen, (std::vector<std::string>{"Solve_Succeeded", batch_status::kPending}));
+  const auto rows = ReadBatchCsv((dir_ / "out" / "summary.csv").string());
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].status, batch_status::kTimeout);
+}
+
 TEST_F(BatchRunnerTest, StaleResultsAreNotReadAsNew) {
   const std::string p = Problem("crash_x");
   fs::create_directories(dir_ / "out" / "crash_x");

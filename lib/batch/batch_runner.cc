@@ -236,6 +236,18 @@ std::vector<BatchRow> RunBatch(const std::vector<std::string>& problem_paths,
 
   int done = 0;
   std::vector<Worker> running;
+  std::vector<bool> final(tasks.size(), false);
+  auto rows_now = [&]() {
+    std::vector<BatchRow> rows;
+    for (size_t i = 0; i < tasks.size(); ++i) {
+      rows.push_back(tasks[i].row);
+      if (!final[i]) {
+        rows.back().status = batch_status::kPending;
+        rows.back().note = "not finished";
+      }
+    }
+    return rows;
+  };
   auto event = [&](BatchEvent::Kind kind, const BatchRow* row, bool resumed = false) {
     if (!on_event) return;
     BatchEvent e;
@@ -249,6 +261,14 @@ std::vector<BatchRow> RunBatch(const std::vector<std::string>& problem_paths,
     on_event(e);
   };
 
+  // A row is final: count it, report it, and rewrite the summary with it.
+  auto finish = [&](size_t index, bool resumed = false) {
+    final[index] = true;
+    ++done;
+    event(BatchEvent::Kind::kFinished, &tasks[index].row, resumed);
+    WriteBatchSummary(options.output_dir, rows_now());
+  };
+
   size_t next = 0;
   Clock::time_point last_tick = Clock::now();
   while (next < tasks.size() || !running.empty()) {
@@ -257,8 +277,7 @@ std::vector<BatchRow> RunBatch(const std::vector<std::string>& problem_paths,
       Task& t = tasks[next];
       const size_t index = next++;
       if (!t.loadable) {
-        ++done;
-        event(BatchEvent::Kind::kFinished, &t.row);
+        finish(index);
         continue;
       }
       if (options.resume && IsCompleteResult(t.dir.string())) {
@@ -270,8 +289,7 @@ std::vector<BatchRow> RunBatch(const std::vector<std::string>& problem_paths,
         kept.result_dir = t.row.result_dir;
         kept.note = "kept from an earlier run (--resume); " + kept.note;
         t.row = kept;
-        ++done;
-        event(BatchEvent::Kind::kFinished, &t.row, true);
+        finish(index, true);
         continue;
       }
       fs::remove_all(t.dir, ec);  // stale files of an earlier run must not be read as ours
@@ -301,8 +319,7 @@ std::vector<BatchRow> RunBatch(const std::vector<std::string>& problem_paths,
       if (err != 0) {
         t.row.status = batch_status::kInternalError;
         t.row.note = "cannot start '" + options.executable + "': " + std::strerror(err);
-        ++done;
-        event(BatchEvent::Kind::kFinished, &t.row);
+        finish(index);
         continue;
       }
       running.push_back(w);
@@ -336,9 +353,9 @@ std::vector<BatchRow> RunBatch(const std::vector<std::string>& problem_paths,
       } else {
         FinishRow(t.row, t.dir, status, w.timed_out, options.timeout_s);
       }
+      const size_t index = w.task;
       running.erase(running.begin() + static_cast<long>(k));
-      ++done;
-      event(BatchEvent::Kind::kFinished, &t.row);
+      finish(index);
     }
     if (Seconds(now - last_tick) >= 1.0) {
       last_tick = now;
@@ -346,9 +363,8 @@ std::vector<BatchRow> RunBatch(const std::vector<std::string>& problem_paths,
     }
   }
 
-  std::vector<BatchRow> rows;
-  for (const Task& t : tasks) rows.push_back(t.row);
-  WriteBatchSummary(options.output_dir, rows);
+  const std::vector<BatchRow> rows = rows_now();
+  WriteBatchSummary(options.output_dir, rows);  // also when there were no problems
   return rows;
 }
 

@@ -46,7 +46,9 @@ using BatchCallback = std::function<void(const BatchEvent&)>;
 std::vector<std::string> BatchNames(const std::vector<std::string>& problem_paths,
                                     const std::vector<std::string>& overrides);
 
-/// Solves every problem and writes output_dir/summary.csv and summary.md (atomically).
+/// Solves every problem and writes output_dir/summary.csv and summary.md (atomically), also
+/// after every finished problem (rows not finished yet say "pending"), so that a long batch
+/// can be watched and an interrupted one leaves its table.
 /// Rows are in the order of `problem_paths`. A problem that cannot be loaded gets a bad_input
 /// row without a worker. Throws std::invalid_argument for bad options (jobs < 1, no executable)
 /// and std::runtime_error if the output directory cannot be created or written.

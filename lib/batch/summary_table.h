@@ -19,6 +19,7 @@ constexpr const char* kInternalError = "internal_error";  ///< the solve exited 
 constexpr const char* kTimeout = "timeout";               ///< killed after --timeout
 constexpr const char* kKilled = "killed";                 ///< the worker died from a signal
 constexpr const char* kNoResult = "no_result";            ///< exited, but no summary.json
+constexpr const char* kPending = "pending";               ///< not finished (yet): summary.csv of a running or interrupted batch
 }  // namespace batch_status
 
 /// One problem of a batch (one row of summary.csv).
