@@ -167,6 +167,30 @@ TEST_F(CompareTest, OneCentimetreIsADifferenceOneMillimetreIsNot) {
       << verdict;
 }
 
+TEST_F(CompareTest, RoundingIsNotADifference) {
+  // Every number of trajectory.csv rounded to 7 significant digits (as a different printf or
+  // a last-bits change in the solver would do): still the same.
+  std::istringstream in(ReadAll(copy_ / "trajectory.csv"));
+  std::string line, out;
+  std::getline(in, line);
+  out = line + "\n";
+  int changed = 0;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string field, row;
+    while (std::getline(ss, field, ',')) {
+      char buf[64];
+      std::snprintf(buf, sizeof(buf), "%.7g", std::stod(field));
+      changed += field != buf;
+      row += (row.empty() ? "" : ",") + std::string(buf);
+    }
+    out += row + "\n";
+  }
+  WriteAll(copy_ / "trajectory.csv", out);
+  EXPECT_GT(changed, 100);
+  EXPECT_TRUE(CompareResultDirs(copy_.string(), kGolden.string()).Same());
+}
+
 TEST_F(CompareTest, ContactFlagAndPhaseStructureAreExact) {
   const fs::path traj = copy_ / "trajectory.csv";
   std::string header;
