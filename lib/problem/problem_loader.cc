@@ -756,14 +756,22 @@ TerrainConfig ReadTerrain(const At& at) {
   return ReadTerrainMap(At(&src, doc, at.path, YAML::Mark::null_mark(), false));
 }
 
-/// Lets the terrain factory check what it needs (analytic types; a height map is read when
-/// the problem is solved).
+/// Lets the terrain factory check what it needs. A height map is read here too (milliseconds),
+/// so a bad file is reported by `validate`: at the height-map file's own line and column, with
+/// the place in the problem that names it.
 void CheckTerrainBuilds(const At& at, const TerrainConfig& config) {
-  if (config.type == TerrainType::kHeightmap) return;
   try {
     MakeTerrain(config);
   } catch (const std::invalid_argument& e) {
     Fail(at, e.what());
+  } catch (const InputError& e) {
+    const At named = at.node.IsMap() && Child(at, "file").present ? Child(at, "file") : at;
+    const Location loc = Locate(*named.src, named.path, named.node.Mark(), false);
+    std::string where = loc.file;
+    if (loc.line > 0) where += ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column);
+    throw InputError(e.file(), e.line(), e.column(), named.path,
+                     e.message() + " (height map named by " + named.path +
+                         (where.empty() ? "" : " at " + where) + ")");
   }
 }
 

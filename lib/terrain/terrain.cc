@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "terrain/heightmap.h"
 #include "terrain/terrain_shapes.h"
 
 namespace towr {
@@ -224,8 +225,17 @@ std::unique_ptr<Terrain> MakeTerrain(const TerrainConfig& c) {
       }
       return std::make_unique<ChimneyLRTerrain>(c.start, c.length, c.y_start, c.slope,
                                                 c.friction);
-    case TerrainType::kHeightmap:
-      throw std::invalid_argument("heightmap terrain is not available yet (issue 3)");
+    case TerrainType::kHeightmap: {
+      if (c.file.empty()) throw std::invalid_argument("terrain heightmap: file must be given");
+      RequirePositive(type, "resolution", c.resolution);
+      RequireFinite(type, "origin[0]", c.origin.x());
+      RequireFinite(type, "origin[1]", c.origin.y());
+      RequireFinite(type, "z_scale", c.z_scale);
+      RequireFinite(type, "z_offset", c.z_offset);
+      // A bad file throws InputError naming the file and line (exit 2).
+      return std::make_unique<HeightMapTerrain>(ReadHeightGrid(c.file, c.z_scale, c.z_offset),
+                                                c.origin, c.resolution, c.friction);
+    }
   }
   throw std::invalid_argument("MakeTerrain: unknown terrain type " +
                               std::to_string(static_cast<int>(c.type)));

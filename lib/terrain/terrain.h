@@ -76,7 +76,8 @@ class Terrain {
   double friction_;
 };
 
-/// Builds a terrain from its configuration. Throws std::invalid_argument on bad parameters.
+/// Builds a terrain from its configuration. Throws std::invalid_argument on bad parameters;
+/// a heightmap reads its file here and throws InputError (file, line) if the file is bad.
 std::unique_ptr<Terrain> MakeTerrain(const TerrainConfig& config);
 
 }  // namespace towr
