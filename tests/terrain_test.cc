@@ -212,7 +212,7 @@ TEST(TerrainValidation, BadParametersThrow) {
   TerrainConfig flat = DefaultTerrainConfig(TerrainType::kFlat);
   flat.friction = -0.5;
   expect_throw(flat, "friction");
-  expect_throw(DefaultTerrainConfig(TerrainType::kHeightmap), "issue 3");
+  expect_throw(DefaultTerrainConfig(TerrainType::kHeightmap), "file must be given");
 }
 
 TEST(TerrainValidation, ZeroRampBlockIsAStep) {
