@@ -20,6 +20,8 @@ Maps (see docs/heightmap.md for pictures in words and the tasks in problems/):
               docs/heightmap.md.)
   ledge.csv   a ledge: the ground rises by 12 cm over a rounded 0.25 m wide edge whose line
               wanders by +-4 cm along y, with 1 cm of roughness on both levels.
+  hills.csv   a 25 cm hill across the path (Gaussian profile, crest wavy along y, flanks up
+              to ~20 degrees) on a 4 % cross slope with low swells.
 """
 import argparse
 import math
@@ -125,6 +127,25 @@ def ledge():
     return grid(h)
 
 
+def hills():
+    rng = random.Random(5)
+    # A 25 cm hill across the path (crest at x = 1.6, Gaussian profile, steepest ~20 degrees),
+    # tilted sideways by a 4 % cross slope that fades in after the start, plus small swells.
+    swells = [(rng.uniform(-1, 3.6), rng.uniform(-1.2, 1.2), rng.uniform(0.25, 0.5),
+               rng.uniform(-0.03, 0.03)) for _ in range(40)]
+
+    def h(x, y):
+        crest = 1.6 + 0.15 * math.sin(2 * math.pi * y / 2.4)
+        z = 0.25 * math.exp(-((x - crest) ** 2) / (2 * 0.4 ** 2)) + 0.04 * y
+        for cx, cy, s, a in swells:
+            d2 = (x - cx) ** 2 + (y - cy) ** 2
+            if d2 < 16 * s * s:
+                z += a * math.exp(-d2 / (2 * s * s))
+        return z * start_blend(x, 0.5)
+
+    return grid(h)
+
+
 # ------------------------------------------------------------------------------------------
 # Writers.
 
@@ -203,6 +224,13 @@ def main():
     write_terrain_yaml(os.path.join(args.out, "ledge.yaml"),
                        "A 12 cm ledge with a rounded, wavy edge and 1 cm roughness\n"
                        "(CSV, " + size + ").", "ledge.csv")
+
+    write_csv(os.path.join(args.out, "hills.csv"), hills(),
+              "Hills (terrains/make_terrains.py): " + size + ".\n"
+              "Row j is y = y0 + j res, column i is x = x0 + i res; heights [m].")
+    write_terrain_yaml(os.path.join(args.out, "hills.yaml"),
+                       "A 25 cm hill across the path with a 4 % cross slope and low swells\n"
+                       "(CSV, " + size + ").", "hills.csv")
 
 
 if __name__ == "__main__":

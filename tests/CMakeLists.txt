@@ -16,7 +16,7 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 # not registered here until they do (issue 2 stays open for them).
 set(E2E_PROBLEMS hopper_flat biped_walk_flat hyq_walk_flat hyq_trot_flat anymal_flat anymal_slope)
 # Height-map terrains (issue 3, terrains/).
-list(APPEND E2E_PROBLEMS heightmap_rough heightmap_stones heightmap_ledge)
+list(APPEND E2E_PROBLEMS heightmap_rough heightmap_stones heightmap_ledge heightmap_hills)
 foreach(name ${E2E_PROBLEMS})
   add_test(NAME e2e_${name}
            COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>

@@ -634,7 +634,7 @@ TEST_F(HeightMapFiles, ValidateExitsTwoWithTheMapsLine) {
 
 TEST(HeightMapTerrains, CommittedMapsLoadAndAreFlatAtTheStart) {
   const std::string dir = std::string(TOWR_SOURCE_DIR) + "/terrains/";
-  for (const std::string name : {"rough", "stones", "ledge"}) {
+  for (const std::string name : {"rough", "stones", "ledge", "hills"}) {
     const Problem p = LoadProblemFromString("terrain: " + name + ".yaml\n", dir + "p.yaml", dir);
     const auto t = MakeTerrain(p.terrain);
     const auto* map = dynamic_cast<const HeightMapTerrain*>(t.get());
@@ -651,9 +651,10 @@ TEST(HeightMapTerrains, CommittedMapsLoadAndAreFlatAtTheStart) {
 }
 
 TEST(HeightMapTerrains, RoughAndLedgeHaveTheirDesignedSlopes) {
-  // rough: bumps up to ~30 degrees; ledge: the rounded edge is ~42 degrees at its steepest.
+  // rough: bumps up to ~30 degrees; ledge: the rounded edge is ~42 degrees at its steepest;
+  // hills: ~20 degrees on the flanks of the hill.
   const std::string dir = std::string(TOWR_SOURCE_DIR) + "/terrains/";
-  for (const auto& [name, max_deg] : {std::pair<std::string, double>{"rough", 35.0}, {"ledge", 45.0}}) {
+  for (const auto& [name, max_deg] : {std::pair<std::string, double>{"rough", 35.0}, {"ledge", 45.0}, {"hills", 25.0}}) {
     const Problem p = LoadProblemFromString("terrain: " + name + ".yaml\n", dir + "p.yaml", dir);
     const auto t = MakeTerrain(p.terrain);
     double max_slope = 0;
