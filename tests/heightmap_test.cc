@@ -519,6 +519,19 @@ TEST_F(HeightMapFiles, CsvErrorsNameLineAndColumn) {
   }
 }
 
+TEST_F(HeightMapFiles, ScaledHeightMustStayFinite) {
+  const std::string path = Write("big.csv", "0,0,0,0\n0,1e300,0,0\n0,0,0,0\n0,0,0,0\n");
+  EXPECT_NO_THROW(ReadHeightGridCsv(path, 1.0, 0.0));
+  try {
+    ReadHeightGridCsv(path, 1e10, 0.0);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.column(), 3);
+    EXPECT_CONTAINS(e.message(), "overflows");
+  }
+}
+
 TEST_F(HeightMapFiles, TooLargeIsRefusedBeforeReadingItAll) {
   std::string wide;
   for (int i = 0; i <= kHeightGridMaxSide; ++i) wide += i ? ",0" : "0";

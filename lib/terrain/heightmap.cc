@@ -303,7 +303,12 @@ HeightGrid ReadHeightGridCsv(const std::string& path, double z_scale, double z_o
                  where() + ": height must be finite, got " + Quote(field) +
                      " (mark unknown cells with a real height; NaN/inf are not allowed)");
       }
-      grid.z.push_back(z_offset + z_scale * value);
+      const double z = z_offset + z_scale * value;
+      if (!std::isfinite(z)) {
+        FailFile(path, line, column,
+                 where() + ": z_offset + z_scale * " + Quote(field) + " overflows");
+      }
+      grid.z.push_back(z);
       ++count;
       if (grid.ny == 0 && count > kHeightGridMaxSide) CheckGridNotTooLarge(path, line, count, 1);
       if (comma == row.size()) break;
