@@ -28,6 +28,7 @@ gait:
   steps_per_foot: 4
   optimize_timing: false
   phase_duration_bounds: [0.1, 2]
+  switch_time_window: 0.5
 discretization:
   base_poly_duration: 0.025
   dt_dynamics: 0.025
