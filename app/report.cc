@@ -1,5 +1,6 @@
 #include "report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -42,7 +43,7 @@ std::string DescribeProblem(const Problem& p) {
 }
 
 void PrintVerifyReport(std::ostream& out, const Problem& problem, const VerifyReport& r) {
-  const VerifyLimits lim;  // the limits VerifyPlan checks against
+  const VerifyLimits& lim = problem.verify;  // the limits VerifyPlan checks against
   const double force_limit = lim.force_violation_rel * problem.robot.mass * kGravity;
   const std::string f_lim = Fmt("%.3g N", force_limit);
   out << "independent check (" << r.n_samples << " samples):\n";
@@ -65,10 +66,17 @@ void PrintVerifyReport(std::ostream& out, const Problem& problem, const VerifyRe
   Row(out, "stance foot slip", Fmt("%.3g m", r.max_stance_slip), Fmt("%.3g m", lim.slip));
   Row(out, "stance foot height error", Fmt("%.3g m", r.max_stance_height_error),
       Fmt("%.3g m", lim.stance_height));
-  Row(out, "range-of-motion violation", Fmt("%.3g m", r.max_range_of_motion_violation));
+  if (std::isfinite(lim.range_of_motion)) {
+    Row(out, "range-of-motion violation", Fmt("%.3g m", r.max_range_of_motion_violation),
+        Fmt("%.3g m", lim.range_of_motion));
+  } else {
+    Row(out, "range-of-motion violation", Fmt("%.3g m", r.max_range_of_motion_violation));
+  }
   Row(out, "goal position error", Fmt("%.3g m", r.goal_error), Fmt("%.3g m", lim.goal_tolerance));
   Row(out, "angular velocity vs Euler rates", Fmt("%.3g rad/s", r.omega_inconsistency),
       Fmt("%.3g rad/s", lim.omega_consistency));
+  Row(out, "accelerations vs velocities", Fmt("%.3g", r.acceleration_inconsistency),
+      Fmt("%.3g", lim.acceleration_consistency));
   Row(out, "open-loop simulation drift (pos)", Fmt("%.3g m", r.sim_pos_drift));
   Row(out, "open-loop simulation drift (rot)", Fmt("%.3g rad", r.sim_rot_drift));
   PrintVerifyVerdict(out, "verify:", r);

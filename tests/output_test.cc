@@ -350,7 +350,7 @@ TEST(SummaryJson, HasEveryKeyInOrder) {
       "max_penetration_foot", "max_pulling_force", "max_friction_violation",
       "max_normal_force_excess", "max_swing_force", "max_stance_slip",
       "max_stance_height_error", "max_range_of_motion_violation", "goal_error",
-      "omega_inconsistency", "sim_pos_drift", "sim_rot_drift"};
+      "omega_inconsistency", "acceleration_inconsistency", "sim_pos_drift", "sim_rot_drift"};
   keys.clear();
   for (auto it = j["verify"].begin(); it != j["verify"].end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, verify_keys);

@@ -146,6 +146,27 @@ TEST(ProblemDefaults, EveryKeyHasItsDocumentedDefault) {
   EXPECT_EQ(p.output.render.height, 540);
 }
 
+TEST(ProblemDefaults, VerifyLimitsAndSwingClearance) {
+  Problem p = Load("robot: biped\n");
+  EXPECT_EQ(p.verify.lin_residual_rms, 2.0);
+  EXPECT_EQ(p.verify.ang_residual_rms, 3.0);
+  EXPECT_EQ(p.verify.penetration, 0.02);
+  EXPECT_TRUE(std::isinf(p.verify.range_of_motion));
+  EXPECT_EQ(p.swing_clearance.mode, SwingClearanceConfig::Mode::kOn);
+  EXPECT_EQ(p.swing_clearance.height, 0.0);
+  EXPECT_EQ(p.swing_clearance.samples, 3);
+  p = Load("robot: biped\nverify: {penetration: 0.01, range_of_motion: 0.05}\n"
+           "swing_clearance: {enabled: auto, height: 0.02, samples: 5}\n");
+  EXPECT_EQ(p.verify.penetration, 0.01);
+  EXPECT_EQ(p.verify.range_of_motion, 0.05);
+  EXPECT_EQ(p.swing_clearance.mode, SwingClearanceConfig::Mode::kAuto);
+  EXPECT_EQ(p.swing_clearance.height, 0.02);
+  EXPECT_EQ(p.swing_clearance.samples, 5);
+  p = Load("robot: biped\nswing_clearance: {enabled: false}\nverify: {range_of_motion: null}\n");
+  EXPECT_EQ(p.swing_clearance.mode, SwingClearanceConfig::Mode::kOff);
+  EXPECT_TRUE(std::isinf(p.verify.range_of_motion));
+}
+
 TEST(ProblemDefaults, EmptyDocumentIsAnymalOnFlatGround) {
   const Problem p = Load("# nothing but a comment\n");
   EXPECT_EQ(p.robot.name, "anymal");
@@ -680,6 +701,14 @@ INSTANTIATE_TEST_SUITE_P(
                 37, "gait.phase_duration_bounds[1]", "must be >= the minimum 0.5, got 0.2"},
         BadCase{"bounds_zero", "gait: {phase_duration_bounds: [0, 1]}\n", {}, "bad.yaml", 1, 32,
                 "gait.phase_duration_bounds[0]", "must be > 0, got 0"},
+        BadCase{"verify_limit_zero", "verify: {penetration: 0}\n", {}, "bad.yaml", 1, 23,
+                "verify.penetration", "must be > 0, got 0"},
+        BadCase{"verify_unknown", "verify: {penetraton: 0.01}\n", {}, "bad.yaml", 1, 10,
+                "verify.penetraton", "did you mean 'penetration'"},
+        BadCase{"clearance_mode", "swing_clearance: {enabled: sometimes}\n", {}, "bad.yaml", 1,
+                28, "swing_clearance.enabled", "expected auto, true or false"},
+        BadCase{"clearance_samples", "swing_clearance: {samples: 0}\n", {}, "bad.yaml", 1, 28,
+                "swing_clearance.samples", "must be between 1 and 20, got 0"},
         BadCase{"switch_window_negative", "gait: {switch_time_window: -0.2}\n", {}, "bad.yaml", 1,
                 28, "gait.switch_time_window", "must be > 0, got -0.2"},
         BadCase{"odd_width", "output:\n  render: {width: 961}\n", {}, "bad.yaml", 2, 19,

@@ -388,6 +388,66 @@ TEST(Verify, WorksWithLibraryTerrain) {
   EXPECT_LT(r.lin_residual_max, 1e-12);
 }
 
+TEST(Verify, AccelerationOffByOneIsDetected) {
+  // The sinusoid with matching forces passes; the same plan with base_az 1 m/s^2 too high
+  // everywhere (forces unchanged) keeps its SRBD residual RMS at 1 m/s^2, inside the 2 m/s^2
+  // limit, but the accelerations no longer belong to the velocities.
+  const Problem p = MakeQuadrupedProblem();
+  Trajectory traj = MakeStanding(p, 2.0);
+  const double amp = 0.03, w = 2 * M_PI;
+  for (auto& s : traj.samples) {
+    s.base_pos.z() = kBaseHeight + amp * std::sin(w * s.t);
+    s.base_lin_vel.z() = amp * w * std::cos(w * s.t);
+    s.base_lin_acc.z() = -amp * w * w * std::sin(w * s.t);
+    s.base_ang_acc = Vector3d::Zero();
+    for (auto& f : s.feet) f.force.z() = kMass * (kGravity + s.base_lin_acc.z()) / 4;
+  }
+  VerifyReport r = Verify(p, kFlat, traj);
+  EXPECT_TRUE(r.passed) << AllFailures(r);
+  EXPECT_LT(r.acceleration_inconsistency, 0.01);
+  for (auto& s : traj.samples) s.base_lin_acc.z() += 1.0;
+  r = Verify(p, kFlat, traj);
+  EXPECT_FALSE(r.passed);
+  EXPECT_LT(r.lin_residual_rms, 2.0);
+  EXPECT_NEAR(r.acceleration_inconsistency, 1.0, 0.05);
+  EXPECT_TRUE(ReportHas(r, "base accelerations inconsistent with the velocities")) << AllFailures(r);
+  // Angular: the rolling body's world angular acceleration off by 1 rad/s^2.
+  Trajectory rolling = MakeRolling(p, 0.5);
+  EXPECT_TRUE(Verify(p, kFlat, rolling).passed);
+  for (auto& s : rolling.samples) s.base_ang_acc.y() += 1.0;
+  EXPECT_TRUE(ReportHas(Verify(p, kFlat, rolling), "base accelerations inconsistent"));
+}
+
+TEST(Verify, AccelerationJumpBetweenPiecesIsNotAnInconsistency) {
+  // Velocity continuous with a kink (acceleration 0 then 2 m/s^2 from t = 1 s, a sample on the
+  // kink takes the right-hand value); forces follow, so the plan is consistent.
+  const Problem p = MakeQuadrupedProblem();
+  Trajectory traj = MakeStanding(p, 2.0);
+  for (auto& s : traj.samples) {
+    const double tau = std::max(0.0, s.t - 1.0);
+    s.base_pos.x() = tau * tau;
+    s.base_lin_vel.x() = 2 * tau;
+    s.base_lin_acc.x() = s.t >= 1.0 - 1e-12 ? 2.0 : 0.0;
+  }
+  const VerifyReport r = Verify(p, kFlat, traj);
+  EXPECT_LT(r.acceleration_inconsistency, 1e-9);
+  EXPECT_FALSE(ReportHas(r, "base accelerations inconsistent")) << AllFailures(r);
+}
+
+TEST(Verify, RangeOfMotionIsCheckedOnlyWithALimit) {
+  Problem p = MakeQuadrupedProblem();
+  Trajectory traj = MakeStanding(p);
+  for (auto& s : traj.samples) s.base_pos.z() += 0.5;  // feet far below their box
+  for (auto& s : traj.samples)
+    for (auto& f : s.feet) f.force.setZero();
+  VerifyReport r = Verify(p, kFlat, traj);
+  EXPECT_GT(r.max_range_of_motion_violation, 0.3);
+  EXPECT_FALSE(ReportHas(r, "range-of-motion violation"));
+  p.verify.range_of_motion = 0.05;
+  r = Verify(p, kFlat, traj);
+  EXPECT_TRUE(ReportHas(r, "range-of-motion violation")) << AllFailures(r);
+}
+
 TEST(Verify, UsesTheGivenLimits) {
   const Problem p = MakeQuadrupedProblem();
   Trajectory traj = MakeStanding(p);

@@ -356,6 +356,7 @@ std::string SummaryToJson(const SolveSummary& s, const VerifyReport* v) {
     r["max_range_of_motion_violation"] = Num(v->max_range_of_motion_violation);
     r["goal_error"] = Num(v->goal_error);
     r["omega_inconsistency"] = Num(v->omega_inconsistency);
+    r["acceleration_inconsistency"] = Num(v->acceleration_inconsistency);
     r["sim_pos_drift"] = Num(v->sim_pos_drift);
     r["sim_rot_drift"] = Num(v->sim_rot_drift);
     j["verify"] = std::move(r);
@@ -518,6 +519,8 @@ SolveSummary ReadSummaryJson(const std::string& path, VerifyReport* verify) {
       v.max_range_of_motion_violation = GetNumber(r, "max_range_of_motion_violation", path, p);
       v.goal_error = GetNumber(r, "goal_error", path, p);
       v.omega_inconsistency = GetNumber(r, "omega_inconsistency", path, p);
+      if (r.contains("acceleration_inconsistency"))  // added 2026-12-13; optional when read
+        v.acceleration_inconsistency = GetNumber(r, "acceleration_inconsistency", path, p);
       v.sim_pos_drift = GetNumber(r, "sim_pos_drift", path, p);
       v.sim_rot_drift = GetNumber(r, "sim_rot_drift", path, p);
     } else if (!r.is_null()) {

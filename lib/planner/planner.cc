@@ -98,14 +98,21 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   const SolverResult first = solve(relaxed.nlp());
   // Default options: no swing envelope and no swing-ends rows yet; measured, neither makes
   // the benchmark set better as a whole (docs/formulation-srbd-phase.md).
-  SrbdPhaseFormulation full(p, *terrain, schedule, SrbdPhaseFormulation::Options{});
+  // swing_clearance.enabled: auto = on unless the terrain is flat (a swing over flat ground
+  // has its nodes above it; the check still reports a dip between them).
+  SrbdPhaseFormulation::Options full_options;
+  const SwingClearanceConfig::Mode mode = p.swing_clearance.mode;
+  full_options.swing_clearance =
+      mode == SwingClearanceConfig::Mode::kOn ||
+      (mode == SwingClearanceConfig::Mode::kAuto && p.terrain.type != TerrainType::kFlat);
+  SrbdPhaseFormulation full(p, *terrain, schedule, full_options);
   full.nlp().SetInitialGuess(first.x);
   result.solver = first;
   // Stage 2 runs unless stage 1 already clears the terrain, or used up the time budget (a
   // solve must end within max_cpu_time).
   const bool out_of_time = first.status == "Maximum_CpuTime_Exceeded" ||
                            first.cpu_time_s >= p.solver.max_cpu_time;
-  if (!out_of_time &&
+  if (!out_of_time && full_options.swing_clearance &&
       (!first.converged || full.nlp().MaxViolation(first.x) > opt.constr_viol_tol)) {
     opt.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - first.cpu_time_s);
     opt.max_iter = std::max(1, p.solver.max_iter - first.iterations);

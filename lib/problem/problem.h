@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,6 +77,37 @@ struct SolverConfig {
   int print_level = 0;
 };
 
+/// Thresholds of the independent physics check (verify; issue 2 standard). YAML `verify:`.
+struct VerifyLimits {
+  double lin_residual_rms = 2.0;     ///< [m/s^2]
+  double ang_residual_rms = 3.0;     ///< [rad/s^2]
+  double force_violation_rel = 1e-3; ///< [-] of m g: pulling / friction pyramid / swing force
+  double penetration = 0.02;         ///< [m] deepest foot below terrain
+  double slip = 1e-3;                ///< [m] stance foot movement
+  double stance_height = 0.02;       ///< [m] |foot z - h| in stance
+  double goal_tolerance = 0.02;      ///< [m] base position at T vs goal (non-free coords)
+  /// [rad/s] |omega - omega(rpy, d rpy/dt)| beyond the finite-difference error estimate;
+  /// catches a wrong frame or convention (errors of the order of |omega|), not rounding.
+  double omega_consistency = 1e-2;
+  /// [m/s^2, rad/s^2] sampled base accelerations vs the derivative of the sampled velocities,
+  /// beyond the finite-difference error estimate.
+  double acceleration_consistency = 0.05;
+  /// [m] largest range-of-motion excess between the constraint instants; infinity = reported
+  /// only (the default: the NLP enforces the box every dt_range_of_motion).
+  double range_of_motion = std::numeric_limits<double>::infinity();
+};
+
+/// Swing clearance between the foot nodes (srbd_phase): swinging feet stay `height` above the
+/// terrain at `samples` evenly spaced times inside every swing piece. On by default, on every
+/// terrain (a cubic swing can dip below flat ground too); auto: on unless the terrain is flat.
+/// YAML `swing_clearance:`.
+struct SwingClearanceConfig {
+  enum class Mode { kAuto, kOn, kOff };
+  Mode mode = Mode::kOn;
+  double height = 0.0;  ///< [m]
+  int samples = 3;      ///< [-] per swing piece
+};
+
 struct RenderConfig {
   bool frames = true;
   bool video = true;
@@ -123,6 +155,8 @@ struct Problem {
   SolverConfig solver;
   OutputConfig output;
   ZmpFootholdsConfig zmp_footholds;    ///< formulation zmp_footholds only
+  VerifyLimits verify;                 ///< limits of the independent check
+  SwingClearanceConfig swing_clearance;  ///< srbd_phase
 };
 
 /// Replaces "nominal" base z and nominal feet by numbers, using the terrain:

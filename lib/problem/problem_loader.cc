@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -782,7 +783,8 @@ void CheckTerrainBuilds(const At& at, const TerrainConfig& config) {
 const std::vector<std::string> kTopKeys = {"name",    "formulation",    "robot", "terrain",
                                            "duration", "initial",       "goal",  "gait",
                                            "discretization", "solver", "output",
-                                           "zmp_vertex", "zmp_footholds"};
+                                           "zmp_vertex", "zmp_footholds", "verify",
+                                           "swing_clearance"};
 const std::vector<std::string> kBaseKeys = {"pos", "rpy", "lin_vel", "ang_vel"};
 const std::vector<std::string> kFreeCoords = {"x", "y", "z", "roll", "pitch", "yaw"};
 const std::vector<std::string> kGaitKeys = {"pattern", "steps_per_foot", "optimize_timing",
@@ -1084,6 +1086,54 @@ int ReadEvenSize(const At& at) {
   return v;
 }
 
+const std::vector<std::string> kVerifyKeys = {
+    "lin_residual_rms", "ang_residual_rms", "force_violation_rel", "penetration",
+    "slip", "stance_height", "goal_tolerance", "omega_consistency",
+    "acceleration_consistency", "range_of_motion"};
+
+void ReadVerify(const At& at, VerifyLimits* v) {
+  CheckMap(at, kVerifyKeys);
+  struct Entry {
+    const char* key;
+    double* value;
+  };
+  const Entry entries[] = {{"lin_residual_rms", &v->lin_residual_rms},
+                           {"ang_residual_rms", &v->ang_residual_rms},
+                           {"force_violation_rel", &v->force_violation_rel},
+                           {"penetration", &v->penetration},
+                           {"slip", &v->slip},
+                           {"stance_height", &v->stance_height},
+                           {"goal_tolerance", &v->goal_tolerance},
+                           {"omega_consistency", &v->omega_consistency},
+                           {"acceleration_consistency", &v->acceleration_consistency}};
+  for (const Entry& e : entries) {
+    if (const At a = Child(at, e.key); a.present) *e.value = ReadPositive(a);
+  }
+  // range_of_motion: a limit [m], or null = reported only (the default).
+  if (const At a = Child(at, "range_of_motion"); a.present) {
+    v->range_of_motion = Given(a) ? ReadPositive(a) : std::numeric_limits<double>::infinity();
+  }
+}
+
+const std::vector<std::string> kSwingClearanceKeys = {"enabled", "height", "samples"};
+
+void ReadSwingClearance(const At& at, SwingClearanceConfig* c) {
+  CheckMap(at, kSwingClearanceKeys);
+  if (const At a = Child(at, "enabled"); a.present) {
+    if (a.node.IsScalar() && EqualsIgnoreCase(a.node.Scalar(), "auto")) {
+      c->mode = SwingClearanceConfig::Mode::kAuto;
+    } else {
+      bool on = false;
+      if (!a.node.IsScalar() || !YAML::convert<bool>::decode(a.node, on)) {
+        Fail(a, "expected auto, true or false, got " + Describe(a));
+      }
+      c->mode = on ? SwingClearanceConfig::Mode::kOn : SwingClearanceConfig::Mode::kOff;
+    }
+  }
+  if (const At a = Child(at, "height"); a.present) c->height = ReadNonNegative(a);
+  if (const At a = Child(at, "samples"); a.present) c->samples = ReadInt(a, 1, 20);
+}
+
 void ReadOutput(const At& at, OutputConfig* o) {
   CheckMap(at, kOutputKeys);
   if (const At a = Child(at, "sample_dt"); a.present) o->sample_dt = ReadPositive(a);
@@ -1206,6 +1256,8 @@ Problem ReadProblem(const YAML::Node& doc, const Source& src, const std::string&
   ReadZmpVertex(Child(root, "zmp_vertex"), &p.zmp_vertex);
   ReadSolver(Child(root, "solver"), &p.solver);
   ReadOutput(Child(root, "output"), &p.output);
+  ReadVerify(Child(root, "verify"), &p.verify);
+  ReadSwingClearance(Child(root, "swing_clearance"), &p.swing_clearance);
   ReadZmpFootholds(Child(root, "zmp_footholds"), p, &p.zmp_footholds);
   // zmp_footholds: the phase planner sets the horizon (docs/formulation-zmp-footholds.md).
   if (p.formulation == Formulation::kZmpFootholds) p.duration = PlannedHorizon(p);
@@ -1403,6 +1455,27 @@ YAML::Node ProblemToNode(const Problem& p) {
   render["height"] = p.output.render.height;
   output["render"] = Flow(render);
   n["output"] = output;
+  YAML::Node clearance(YAML::NodeType::Map);
+  const SwingClearanceConfig& sc = p.swing_clearance;
+  clearance["enabled"] = sc.mode == SwingClearanceConfig::Mode::kAuto ? YAML::Node("auto")
+                         : YAML::Node(sc.mode == SwingClearanceConfig::Mode::kOn);
+  clearance["height"] = Num(sc.height);
+  clearance["samples"] = sc.samples;
+  n["swing_clearance"] = Flow(clearance);
+  YAML::Node verify(YAML::NodeType::Map);
+  verify["lin_residual_rms"] = Num(p.verify.lin_residual_rms);
+  verify["ang_residual_rms"] = Num(p.verify.ang_residual_rms);
+  verify["force_violation_rel"] = Num(p.verify.force_violation_rel);
+  verify["penetration"] = Num(p.verify.penetration);
+  verify["slip"] = Num(p.verify.slip);
+  verify["stance_height"] = Num(p.verify.stance_height);
+  verify["goal_tolerance"] = Num(p.verify.goal_tolerance);
+  verify["omega_consistency"] = Num(p.verify.omega_consistency);
+  verify["acceleration_consistency"] = Num(p.verify.acceleration_consistency);
+  verify["range_of_motion"] = std::isfinite(p.verify.range_of_motion)
+                                  ? Num(p.verify.range_of_motion)
+                                  : YAML::Node(YAML::NodeType::Null);
+  n["verify"] = verify;
   if (p.formulation == Formulation::kZmpFootholds) {
     const ZmpFootholdsConfig& c = p.zmp_footholds;
     YAML::Node z(YAML::NodeType::Map);

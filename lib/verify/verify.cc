@@ -198,6 +198,10 @@ bool AllFinite(const TrajectorySample& s) {
 
 }  // namespace
 
+VerifyReport Verify(const Problem& problem, const Terrain& terrain, const Trajectory& traj) {
+  return Verify(problem, terrain, traj, problem.verify);
+}
+
 VerifyReport Verify(const Problem& problem, const Terrain& terrain, const Trajectory& traj,
                     const VerifyLimits& limits) {
   const RobotModel& robot = problem.robot;
@@ -359,6 +363,54 @@ VerifyReport Verify(const Problem& problem, const Terrain& terrain, const Trajec
     rep.omega_inconsistency = kNaN;
   }
 
+  // --- Acceleration consistency: the sampled base accelerations (linear, and angular in the
+  // world frame) vs central differences of the sampled velocities, with the same Richardson
+  // allowance for the truncation error as above (a piecewise polynomial with a jerk jump
+  // between two samples makes D_h and D_2h differ, so kinks are not flagged). Catches
+  // accelerations that do not belong to the motion (e.g. a column off by 1 m/s^2), which the
+  // SRBD residual alone would only see through its RMS.
+  if (times_increasing) {
+    double worst = 0;
+    for (size_t k = 2; k + 2 < samples.size(); ++k) {
+      const auto& sm2 = samples[k - 2];
+      const auto& sm1 = samples[k - 1];
+      const auto& s0 = samples[k];
+      const auto& sp1 = samples[k + 1];
+      const auto& sp2 = samples[k + 2];
+      for (int kind = 0; kind < 2; ++kind) {
+        auto vel = [kind](const TrajectorySample& q) {
+          return kind == 0 ? q.base_lin_vel : q.base_ang_vel;
+        };
+        const Vector3d acc = kind == 0 ? s0.base_lin_acc : s0.base_ang_acc;
+        const Vector3d d_h = CentralDerivative(vel(s0) - vel(sm1), s0.t - sm1.t,
+                                               vel(sp1) - vel(s0), sp1.t - s0.t);
+        const Vector3d d_2h = CentralDerivative(vel(s0) - vel(sm2), s0.t - sm2.t,
+                                                vel(sp2) - vel(s0), sp2.t - s0.t);
+        // One-sided differences explain a sample that sits on an acceleration jump (e.g.
+        // zmp_footholds joins its CoM pieces in position and velocity only): their error is
+        // at most |D+ - D-| (= jerk * h for a smooth motion, = the jump at a kink).
+        const Vector3d d_fwd = (vel(sp1) - vel(s0)) / (sp1.t - s0.t);
+        const Vector3d d_bwd = (vel(s0) - vel(sm1)) / (s0.t - sm1.t);
+        const double one_sided = (d_fwd - d_bwd).norm();
+        // Next to a jerk jump (piecewise cubic motion sampled coarsely) the central
+        // difference is off by up to ~|jerk jump| h / 8; the second difference of the sampled
+        // accelerations is ~|jerk jump| h there (and ~a'' h^2 elsewhere), so it bounds that.
+        auto acc_of = [kind](const TrajectorySample& q) {
+          return kind == 0 ? q.base_lin_acc : q.base_ang_acc;
+        };
+        const double curvature = (acc_of(sp1) - 2.0 * acc + acc_of(sm1)).norm();
+        const double v = std::min({(acc - d_h).norm() - 2.0 * (d_h - d_2h).norm() / 3.0,
+                                   (acc - d_h).norm() - curvature,
+                                   (acc - d_fwd).norm() - one_sided,
+                                   (acc - d_bwd).norm() - one_sided});
+        if (v > worst || std::isnan(v)) worst = v;
+      }
+    }
+    rep.acceleration_inconsistency = worst;
+  } else {
+    rep.acceleration_inconsistency = kNaN;
+  }
+
   // --- Open-loop forward simulation (reported only).
   if (times_increasing) {
     const BodyState end = Simulate(robot, samples);
@@ -422,6 +474,16 @@ VerifyReport Verify(const Problem& problem, const Terrain& terrain, const Trajec
   if (times_increasing && !(rep.omega_inconsistency <= limits.omega_consistency)) {
     fail.push_back(Format("angular velocity inconsistent with Euler rates by %.3g rad/s > %.3g rad/s",
                           rep.omega_inconsistency, limits.omega_consistency));
+  }
+  if (times_increasing &&
+      !(rep.acceleration_inconsistency <= limits.acceleration_consistency)) {
+    fail.push_back(Format("base accelerations inconsistent with the velocities by %.3g (m or "
+                          "rad)/s^2 > %.3g",
+                          rep.acceleration_inconsistency, limits.acceleration_consistency));
+  }
+  if (!(rep.max_range_of_motion_violation <= limits.range_of_motion)) {
+    fail.push_back(Format("range-of-motion violation %.3g m > %.3g m",
+                          rep.max_range_of_motion_violation, limits.range_of_motion));
   }
   rep.passed = fail.empty();
   return rep;

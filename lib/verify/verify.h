@@ -8,19 +8,6 @@
 
 namespace towr {
 
-/// Thresholds of the physical-consistency standard (issue 2).
-struct VerifyLimits {
-  double lin_residual_rms = 2.0;     ///< [m/s^2]
-  double ang_residual_rms = 3.0;     ///< [rad/s^2]
-  double force_violation_rel = 1e-3; ///< [-] of m g: pulling / friction pyramid / swing force
-  double penetration = 0.02;         ///< [m] deepest foot below terrain
-  double slip = 1e-3;                ///< [m] stance foot movement
-  double stance_height = 0.02;       ///< [m] |foot z - h| in stance
-  double goal_tolerance = 0.02;      ///< [m] base position at T vs goal (non-free coords)
-  /// [rad/s] |omega - omega(rpy, d rpy/dt)| beyond the finite-difference error estimate;
-  /// catches a wrong frame or convention (errors of the order of |omega|), not rounding.
-  double omega_consistency = 1e-2;
-};
 
 /// Result of the independent check. Computed from the samples only, never from NLP code.
 struct VerifyReport {
@@ -42,6 +29,9 @@ struct VerifyReport {
   /// truncation error of the central difference D (Richardson, D_h vs D_2h): the part of the
   /// mismatch the sampling cannot explain. 0 for fewer than 5 samples.
   double omega_inconsistency = 0;
+  /// [m/s^2 or rad/s^2] max over samples 2..n-3 of |a - D(v)| (linear and angular) minus twice
+  /// the Richardson estimate of the difference's truncation error. 0 for fewer than 5 samples.
+  double acceleration_inconsistency = 0;
   double sim_pos_drift = 0;                ///< [m] open-loop RK4 simulation, end of horizon
   double sim_rot_drift = 0;                ///< [rad]
   bool passed = false;
@@ -50,10 +40,13 @@ struct VerifyReport {
 
 /// Checks a plan against the problem's robot and terrain. Uses only the samples (at their own
 /// spacing: sample finely, e.g. 1 ms, for SPEC §10), the robot and the terrain; its math is its
-/// own (no NLP code). Range of motion and the simulation drifts are reported, not checked.
+/// own (no NLP code). The simulation drifts are reported, not checked; range of motion is
+/// checked only when limits.range_of_motion is finite (default: reported only).
 /// problem.goal.base.pos must be resolved (z_nominal false) unless z is free.
 /// Throws std::invalid_argument if the samples' feet do not match the robot.
 VerifyReport Verify(const Problem& problem, const Terrain& terrain, const Trajectory& traj,
-                    const VerifyLimits& limits = {});
+                    const VerifyLimits& limits);
+/// Same, with the problem's own limits (problem.verify).
+VerifyReport Verify(const Problem& problem, const Terrain& terrain, const Trajectory& traj);
 
 }  // namespace towr

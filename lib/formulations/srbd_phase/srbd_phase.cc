@@ -403,7 +403,10 @@ void SrbdPhaseFormulation::AddConstraints() {
   if (m.base_lin.segments().size() > 1) nlp_.AddConstraint(MakeBaseAccelerationContinuity(m));
   nlp_.AddConstraint(MakeRangeOfMotionConstraint(m, Grid(m.horizon, disc.dt_range_of_motion)));
   nlp_.AddConstraint(MakeTerrainConstraint(m));
-  if (options_.swing_clearance) nlp_.AddConstraint(MakeSwingClearanceConstraint(m, 3, 0.0));
+  if (options_.swing_clearance) {
+    nlp_.AddConstraint(MakeSwingClearanceConstraint(m, problem_.swing_clearance.samples,
+                                                    problem_.swing_clearance.height));
+  }
   if (options_.swing_ends) nlp_.AddConstraint(MakeSwingEndsConstraint(m));
   nlp_.AddConstraint(MakeForceConstraint(m));
   if (options_.swing_shape) nlp_.AddConstraint(MakeSwingConstraint(m));

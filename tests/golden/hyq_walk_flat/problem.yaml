@@ -51,3 +51,15 @@ solver:
 output:
   sample_dt: 0.01
   render: {frames: true, video: true, fps: 30, width: 960, height: 540}
+swing_clearance: {enabled: true, height: 0, samples: 3}
+verify:
+  lin_residual_rms: 2
+  ang_residual_rms: 3
+  force_violation_rel: 0.001
+  penetration: 0.02
+  slip: 0.001
+  stance_height: 0.02
+  goal_tolerance: 0.02
+  omega_consistency: 0.01
+  acceleration_consistency: 0.05
+  range_of_motion: ~
