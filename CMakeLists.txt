@@ -19,6 +19,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# Renderer (lib/render): OSMesa only (never libGL before it), assimp, libpng, FreeType.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(assimp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
 
 # Robot presets are YAML data files compiled into the binary (no data path needed).
 file(GLOB ROBOT_PRESETS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/robots/presets/*.yaml)
@@ -30,16 +35,27 @@ add_custom_command(
   DEPENDS ${ROBOT_PRESETS} ${CMAKE_SOURCE_DIR}/lib/robots/embed_presets.cmake
   COMMENT "Embedding robot presets")
 
+# Built-in body meshes (lib/robots/meshes/*.obj), embedded the same way.
+file(GLOB ROBOT_MESHES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/robots/meshes/*.obj)
+set(MESHES_CC ${CMAKE_BINARY_DIR}/generated/robot_meshes_data.cc)
+add_custom_command(
+  OUTPUT ${MESHES_CC}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${MESHES_CC} -DIN="${ROBOT_MESHES}"
+          -P ${CMAKE_SOURCE_DIR}/lib/robots/embed_meshes.cmake
+  DEPENDS ${ROBOT_MESHES} ${CMAKE_SOURCE_DIR}/lib/robots/embed_meshes.cmake
+  COMMENT "Embedding robot meshes")
+
 configure_file(${CMAKE_SOURCE_DIR}/lib/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
 
 file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cc)
-add_library(towr_core STATIC ${LIB_SOURCES} ${PRESET_CC})
+add_library(towr_core STATIC ${LIB_SOURCES} ${PRESET_CC} ${MESHES_CC})
 target_include_directories(towr_core PUBLIC ${CMAKE_SOURCE_DIR}/lib ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(towr_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::IPOPT)
 # Third-party headers as system includes (no warnings from them).
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(towr_core SYSTEM PUBLIC ${_eigen_inc})
 target_include_directories(towr_core SYSTEM PRIVATE ${IPOPT_INCLUDE_DIRS})
+target_link_libraries(towr_core PRIVATE PkgConfig::OSMESA assimp::assimp PNG::PNG Freetype::Freetype)
 
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc)
 add_executable(towr-cli ${APP_SOURCES})

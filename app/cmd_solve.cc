@@ -14,6 +14,7 @@
 #include "planner/planner.h"
 #include "problem/problem_loader.h"
 #include "progress.h"
+#include "render_output.h"
 #include "report.h"
 
 namespace towr::app {
@@ -31,9 +32,6 @@ struct SolveOptions {
   bool quiet = false;
   bool verbose = false;
 };
-
-constexpr const char* kRenderUnavailable =
-    "rendering is not available in this version (frames/video are not written)";
 
 /// Creates `dir` (and parents). Returns an empty string or what went wrong.
 std::string MakeOutputDir(const fs::path& dir) {
@@ -72,7 +70,6 @@ void PrintReport(std::ostream& out, const PlanResult& r, const fs::path& dir, bo
   }
   out << "output:      " << dir.string()
       << " (trajectory.csv, phases.csv, problem.yaml, summary.json)\n";
-  out << "render:      not available in this version\n";
 }
 
 }  // namespace
@@ -87,8 +84,9 @@ Command AddSolveCommand(CLI::App& parent) {
                   "Override a YAML key, e.g. --set goal.base.pos=[2,0,0] (repeatable)")
       ->type_name("KEY.PATH=VALUE")
       ->allow_extra_args(false);
-  CLI::Option* render = sub->add_flag("--render", opt->render, "Render frames and video (not available in this version)");
-  CLI::Option* no_render = sub->add_flag("--no-render", opt->no_render, "Do not render");
+  CLI::Option* render = sub->add_flag("--render", opt->render, "Render frames, video and plots even if output.render.frames/video are false");
+  CLI::Option* no_render =
+      sub->add_flag("--no-render", opt->no_render, "Write no frames, video or plots");
   render->excludes(no_render);
   CLI::Option* quiet = sub->add_flag("-q,--quiet", opt->quiet, "No progress and no report (a failure is still reported on stderr)");
   CLI::Option* verbose =
@@ -96,7 +94,8 @@ Command AddSolveCommand(CLI::App& parent) {
                     "One line per solver iteration and the full verification report");
   quiet->excludes(verbose);
   sub->footer(
-      "Writes trajectory.csv, phases.csv, summary.json and problem.yaml into DIR.\n"
+      "Writes trajectory.csv, phases.csv, summary.json and problem.yaml into DIR, then (unless\n"
+      "--no-render) frames/, motion.mp4, motion.gif as output.render says, and plots/.\n"
       "Exit 0: converged and passed the independent physics check; 1: did not converge or\n"
       "failed the check (results are still written, summary.json says which); 2: bad input.");
 
@@ -105,7 +104,6 @@ Command AddSolveCommand(CLI::App& parent) {
             const fs::path dir =
                 opt->out_dir.empty() ? fs::path("results") / problem.name : fs::path(opt->out_dir);
             if (const std::string why = MakeOutputDir(dir); !why.empty()) return BadInput(why);
-            if (opt->render) std::cerr << "note: " << kRenderUnavailable << "\n";
             if (!opt->quiet) std::cout << "solving " << DescribeProblem(problem) << "\n";
             std::cout.flush();
 
@@ -125,6 +123,23 @@ Command AddSolveCommand(CLI::App& parent) {
             }
             if (!opt->quiet) PrintReport(std::cout, result, dir, opt->verbose);
             std::cout.flush();
+            if (!opt->no_render) {
+              RenderRequest req;
+              const RenderConfig& rc = result.problem.output.render;
+              req.frames = opt->render || rc.frames;
+              req.video = opt->render || rc.video;
+              req.width = rc.width;
+              req.height = rc.height;
+              req.fps = rc.fps;
+              req.progress = true;
+              req.status_note = StatusNote(result.summary.converged, result.summary.status,
+                                           result.verify.passed);
+              if (RenderOutputs(dir.string(), result.problem, result.trajectory, req, std::cout,
+                                opt->quiet) != kExitOk) {
+                return kExitInternal;
+              }
+              std::cout.flush();
+            }
             const bool ok = result.summary.converged && result.verify.passed;
             if (ok) {
               if (!opt->quiet) std::cout << "ok: " << result.summary.message << "\n";

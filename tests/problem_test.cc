@@ -69,7 +69,7 @@ TEST_P(RobotPresetTest, LoadsWithTowrValues) {
   EXPECT_DOUBLE_EQ(robot.max_normal_force, 1000.0);
   ASSERT_EQ(robot.foot_vertices.size(), 1u);
   EXPECT_EQ(robot.foot_vertices[0], Eigen::Vector2d::Zero());
-  EXPECT_TRUE(robot.visual.mesh.empty());
+  EXPECT_EQ(robot.visual.mesh, "builtin:" + std::string(c.name) + ".obj");  // renderer body
   // The legs can reach the nominal stance (renderer IK).
   EXPECT_GT(robot.visual.leg_lengths.sum(), c.nominal_height);
 }

@@ -18,6 +18,7 @@
 
 #include "gait/gait.h"
 #include "problem/did_you_mean.h"
+#include "robots/builtin_meshes.h"
 #include "robots/robot_presets.h"
 
 namespace towr {
@@ -362,6 +363,18 @@ std::string ReadExistingFile(const At& at, const std::string& what) {
   return fs::absolute(resolved, ec).lexically_normal().string();
 }
 
+/// visual.mesh: "builtin:NAME" (a mesh compiled into the binary) or an existing file.
+std::string ReadMeshPath(const At& at) {
+  const std::string given = ReadText(at, "a mesh file path or builtin:NAME");
+  const std::string kPrefix = "builtin:";
+  if (given.compare(0, kPrefix.size(), kPrefix) != 0) return ReadExistingFile(at, "mesh file");
+  if (FindBuiltinMesh(given.substr(kPrefix.size())) == nullptr) {
+    Fail(at, "no built-in mesh '" + given.substr(kPrefix.size()) + "' (built in: " +
+                 BuiltinMeshNames() + ")");
+  }
+  return given;
+}
+
 /// Records where each document starts (the parser's events are otherwise ignored).
 class DocumentStarts : public YAML::EventHandler {
  public:
@@ -543,7 +556,7 @@ RobotModel ReadRobotMap(const At& at, const std::string& default_name) {
     if (const At a = Child(visual, "body_size"); a.present) {
       v.body_size = ReadVector3(a, ReadPositive);
     }
-    if (const At a = Child(visual, "mesh"); Given(a)) v.mesh = ReadExistingFile(a, "mesh file");
+    if (const At a = Child(visual, "mesh"); Given(a)) v.mesh = ReadMeshPath(a);
     if (const At a = Child(visual, "mesh_scale"); a.present) v.mesh_scale = ReadPositive(a);
     if (const At a = Child(visual, "mesh_offset"); a.present) v.mesh_offset = ReadVector3(a);
   }

@@ -18,6 +18,6 @@ foot_vertices: [[0, 0]]                      # [m] point feet
 visual:                                      # picture only
   leg_lengths: [0.25, 0.25]                  # [m] thigh, shank (reach 0.50 > 0.42)
   body_size: [0.6, 0.3, 0.15]                # [m] box x, y, z
-  mesh: null
+  mesh: builtin:anymal.obj                   # body mesh lib/robots/meshes/anymal.obj (compiled in)
   mesh_scale: 1.0
   mesh_offset: [0, 0, 0]

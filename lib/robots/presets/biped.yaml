@@ -13,6 +13,6 @@ foot_vertices: [[0, 0]]                      # [m] point feet
 visual:                                      # picture only
   leg_lengths: [0.35, 0.35]                  # [m] thigh, shank (reach 0.70 > 0.65)
   body_size: [0.3, 0.5, 0.3]                 # [m] box x, y, z
-  mesh: null
+  mesh: builtin:biped.obj                    # body mesh lib/robots/meshes/biped.obj (compiled in)
   mesh_scale: 1.0
   mesh_offset: [0, 0, 0]

@@ -15,6 +15,6 @@ foot_vertices: [[0, 0]]                      # [m] point feet
 visual:                                      # picture only
   leg_lengths: [0.35, 0.35]                  # [m] thigh, shank (reach 0.70 > 0.58)
   body_size: [0.75, 0.45, 0.15]              # [m] box x, y, z
-  mesh: null
+  mesh: builtin:hyq.obj                      # body mesh lib/robots/meshes/hyq.obj (compiled in)
   mesh_scale: 1.0
   mesh_offset: [0, 0, 0]

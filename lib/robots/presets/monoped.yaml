@@ -12,6 +12,6 @@ foot_vertices: [[0, 0]]                      # [m] point foot
 visual:                                      # picture only
   leg_lengths: [0.3, 0.3]                    # [m] thigh, shank (reach 0.6 > 0.58)
   body_size: [0.3, 0.3, 0.2]                 # [m] box x, y, z
-  mesh: null
+  mesh: builtin:monoped.obj                  # body mesh lib/robots/meshes/monoped.obj (compiled in)
   mesh_scale: 1.0
   mesh_offset: [0, 0, 0]

@@ -1,0 +1,341 @@
+#include "plots/plots.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "output/writers.h"
+#include "render/subprocess.h"
+#include "terrain/terrain.h"
+
+namespace towr {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+const char* kFootColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                             "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+const char* FootColor(size_t i) { return kFootColors[i % 8]; }
+
+std::string Num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+
+/// Intervals [t0, t1] of the samples where no foot is in contact (flight phases).
+std::vector<std::pair<double, double>> FlightIntervals(const Trajectory& traj) {
+  std::vector<std::pair<double, double>> out;
+  bool in_flight = false;
+  double start = 0;
+  for (const auto& s : traj.samples) {
+    bool any = false;
+    for (const auto& f : s.feet) any = any || f.contact;
+    if (!any && !in_flight) {
+      in_flight = true;
+      start = s.t;
+    } else if (any && in_flight) {
+      in_flight = false;
+      out.emplace_back(start, s.t);
+    }
+  }
+  if (in_flight) out.emplace_back(start, traj.samples.back().t);
+  return out;
+}
+
+/// Stance intervals per foot: from phases.csv when present, else from the contact flags.
+std::vector<std::vector<std::pair<double, double>>> StanceIntervals(const Trajectory& traj,
+                                                                    size_t n_feet) {
+  std::vector<std::vector<std::pair<double, double>>> out(n_feet);
+  if (!traj.phases.empty()) {
+    for (const auto& p : traj.phases) {
+      if (p.contact && p.foot >= 0 && static_cast<size_t>(p.foot) < n_feet) {
+        out[p.foot].emplace_back(p.t_start, p.t_end);
+      }
+    }
+    return out;
+  }
+  for (size_t i = 0; i < n_feet; ++i) {
+    bool in = false;
+    double start = 0;
+    for (const auto& s : traj.samples) {
+      if (s.feet[i].contact && !in) {
+        in = true;
+        start = s.t;
+      } else if (!s.feet[i].contact && in) {
+        in = false;
+        out[i].emplace_back(start, s.t);
+      }
+    }
+    if (in) out[i].emplace_back(start, traj.samples.back().t);
+  }
+  return out;
+}
+
+std::string Quote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+/// gnuplot's enhanced-text escaping for names such as "LF" or "gap_biped".
+std::string Plain(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') {
+      out += '\\';
+    }
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> PlotNames() {
+  return {"gait.png", "base.png", "foot_heights.png", "forces.png", "base_acceleration.png"};
+}
+
+PlotScript MakePlotScript(const Problem& problem, const Trajectory& traj,
+                          const std::string& data_file, const std::string& out_prefix,
+                          const std::string& out_suffix) {
+  if (traj.samples.empty()) throw std::invalid_argument("plots: the trajectory has no samples");
+  const size_t n_feet = traj.foot_names.size();
+  const auto terrain = MakeTerrain(problem.terrain);
+  const double m = problem.robot.mass;
+  const double t0 = traj.samples.front().t, t1 = traj.samples.back().t;
+
+  // Data: block 0 = samples; block 1 = dynamics nodes (t, planned acc x y z).
+  std::string data = "# t base_xyz rpy_deg acc_planned_xyz acc_from_forces_xyz then per foot: "
+                     "z terrain_h fx fy fz contact\n";
+  char buf[64];
+  auto put = [&](double v) {
+    std::snprintf(buf, sizeof(buf), " %.7g", v);
+    data += buf;
+  };
+  for (const auto& s : traj.samples) {
+    put(s.t);
+    for (int k = 0; k < 3; ++k) put(s.base_pos[k]);
+    for (int k = 0; k < 3; ++k) put(s.base_rpy[k] * kRadToDeg);
+    for (int k = 0; k < 3; ++k) put(s.base_lin_acc[k]);
+    Eigen::Vector3d f_sum = Eigen::Vector3d::Zero();
+    for (const auto& f : s.feet) f_sum += f.force;
+    const Eigen::Vector3d implied = f_sum / m - Eigen::Vector3d(0, 0, kGravity);
+    for (int k = 0; k < 3; ++k) put(implied[k]);
+    for (const auto& f : s.feet) {
+      put(f.pos.z());
+      put(terrain->Height(f.pos.x(), f.pos.y()));
+      for (int k = 0; k < 3; ++k) put(f.force[k]);
+      put(f.contact ? 1 : 0);
+    }
+    data += "\n";
+  }
+  data += "\n\n";
+  const double dt_dyn = problem.discretization.dt_dynamics;
+  if (dt_dyn > 0) {
+    for (int k = 0;; ++k) {
+      const double t = t0 + k * dt_dyn;
+      if (t > t1 + 1e-9) break;
+      // nearest sample (the nodes lie on the sample grid for the usual dt values)
+      size_t best = 0;
+      for (size_t i = 0; i < traj.samples.size(); ++i) {
+        if (std::abs(traj.samples[i].t - t) < std::abs(traj.samples[best].t - t)) best = i;
+      }
+      put(t);
+      for (int j = 0; j < 3; ++j) put(traj.samples[best].base_lin_acc[j]);
+      data += "\n";
+    }
+  } else {
+    data += " 0 0 0 0\n";
+  }
+
+  const auto flights = FlightIntervals(traj);
+  const auto stances = StanceIntervals(traj, n_feet);
+  const std::string title_suffix = Plain(problem.name) + " ({/:Italic " + Plain(problem.robot.name) +
+                                   "} on " + Plain(TerrainTypeName(problem.terrain.type)) + ")";
+  const std::string D = Quote(data_file);
+  std::string s;
+  auto terminal = [&](int w, int h, const std::string& name) {
+    s += "set terminal pngcairo size " + std::to_string(w) + "," + std::to_string(h) +
+         " enhanced font 'DejaVu Sans,11' linewidth 1.4\n";
+    s += "set output " + Quote(out_prefix + name + out_suffix) + "\n";
+  };
+  auto shade_flights = [&](const std::string& color) {
+    int id = 100;
+    for (const auto& f : flights) {
+      s += "set object " + std::to_string(id++) + " rect from " + Num(f.first) +
+           ", graph 0 to " + Num(f.second) + ", graph 1 behind fc rgb '" + color +
+           "' fs solid 1.0 noborder\n";
+    }
+  };
+  auto shade_stance = [&](size_t foot) {
+    int id = 200;
+    for (const auto& st : stances[foot]) {
+      s += "set object " + std::to_string(id++) + " rect from " + Num(st.first) +
+           ", graph 0 to " + Num(st.second) + ", graph 1 behind fc rgb '#ececec' fs solid 1.0 "
+           "noborder\n";
+    }
+  };
+  auto clear_objects = [&]() { s += "unset object\n"; };
+  const int foot_base = 14;  // first per-foot column
+  auto col = [&](size_t foot, int k) { return std::to_string(foot_base + 6 * foot + k); };
+
+  s += "set datafile commentschars '#'\n";
+  s += "set grid xtics ytics lc rgb '#d0d0d0' lw 0.8\n";
+  s += "set border lw 1.0\n";
+  s += "set key outside right top box opaque\n";
+  s += "set xrange [" + Num(t0) + ":" + Num(t1) + "]\n";
+  s += "set mxtics 2\n";
+
+  // 1. Gait diagram.
+  terminal(1000, 120 + 60 * static_cast<int>(n_feet), "gait");
+  s += "set title 'Contact schedule (bars: stance; orange: flight phase): " + title_suffix +
+       "'\n";
+  s += "set xlabel 'time t [s]'\n";
+  s += "set yrange [-0.6:" + Num(n_feet - 0.4) + "]\n";
+  s += "set ytics (";
+  for (size_t i = 0; i < n_feet; ++i) {
+    s += (i ? ", " : "") + Quote(Plain(traj.foot_names[i])) + " " +
+         std::to_string(n_feet - 1 - i);
+  }
+  s += ")\nset grid noytics\nunset key\n";
+  shade_flights("#fde2c8");
+  {
+    int id = 1;
+    for (size_t i = 0; i < n_feet; ++i) {
+      const double y = static_cast<double>(n_feet - 1 - i);
+      for (const auto& st : stances[i]) {
+        s += "set object " + std::to_string(id++) + " rect from " + Num(st.first) + "," +
+             Num(y - 0.32) + " to " + Num(st.second) + "," + Num(y + 0.32) + " fc rgb '" +
+             FootColor(i) + "' fs solid 0.85 border lc rgb '#333333'\n";
+      }
+    }
+  }
+  s += "plot NaN notitle\n";
+  clear_objects();
+  s += "set grid xtics ytics\nset key outside right top box opaque\n"
+       "set autoscale y\nset ytics auto\n";
+
+  // 2. Base position and orientation.
+  terminal(1000, 700, "base");
+  s += "set multiplot layout 2,1 title 'Base motion: " + title_suffix + "'\n";
+  s += "set title ''\nunset xlabel\nset ylabel 'position [m]'\n";
+  shade_flights("#fdf0e2");
+  s += "plot " + D + " index 0 using 1:2 w l lw 2 lc rgb '#1f77b4' t 'x', '' index 0 using 1:3 "
+       "w l lw 2 lc rgb '#2ca02c' t 'y', '' index 0 using 1:4 w l lw 2 lc rgb '#d62728' t 'z'\n";
+  s += "set xlabel 'time t [s]'\nset ylabel 'orientation [deg]'\n";
+  s += "plot " + D + " index 0 using 1:5 w l lw 2 lc rgb '#1f77b4' t 'roll', '' index 0 using "
+       "1:6 w l lw 2 lc rgb '#2ca02c' t 'pitch', '' index 0 using 1:7 w l lw 2 lc rgb '#d62728' "
+       "t 'yaw'\n";
+  s += "unset multiplot\n";
+  clear_objects();
+
+  // 3. Foot heights with the terrain under each foot.
+  const int panel_h = 190;
+  terminal(1000, 90 + panel_h * static_cast<int>(n_feet), "foot_heights");
+  s += "set multiplot layout " + std::to_string(n_feet) + ",1 title 'Foot height and terrain "
+       "height under the foot (grey: stance): " + title_suffix + "'\n";
+  for (size_t i = 0; i < n_feet; ++i) {
+    clear_objects();
+    shade_stance(i);
+    s += (i + 1 == n_feet ? "set xlabel 'time t [s]'\n" : "unset xlabel\n");
+    s += "set ylabel " + Quote(Plain(traj.foot_names[i]) + " z [m]") + "\n";
+    s += "plot " + D + " index 0 using 1:" + col(i, 0) + " w l lw 2 lc rgb '" + FootColor(i) +
+         "' t 'foot', '' index 0 using 1:" + col(i, 1) +
+         " w l lw 1.5 dt 2 lc rgb '#444444' t 'terrain'\n";
+  }
+  s += "unset multiplot\n";
+  clear_objects();
+
+  // 4. Contact forces.
+  terminal(1000, 90 + panel_h * static_cast<int>(n_feet), "forces");
+  s += "set multiplot layout " + std::to_string(n_feet) +
+       ",1 title 'Contact forces on the feet, world frame (grey: stance): " + title_suffix + "'\n";
+  for (size_t i = 0; i < n_feet; ++i) {
+    clear_objects();
+    shade_stance(i);
+    s += (i + 1 == n_feet ? "set xlabel 'time t [s]'\n" : "unset xlabel\n");
+    s += "set ylabel " + Quote(Plain(traj.foot_names[i]) + " force [N]") + "\n";
+    s += "plot " + D + " index 0 using 1:" + col(i, 2) + " w l lw 1.5 lc rgb '#1f77b4' t 'f_x', '' "
+         "index 0 using 1:" + col(i, 3) + " w l lw 1.5 lc rgb '#2ca02c' t 'f_y', '' index 0 using 1:" +
+         col(i, 4) + " w l lw 2 lc rgb '#d62728' t 'f_z'\n";
+  }
+  s += "unset multiplot\n";
+  clear_objects();
+
+  // 5. Planned vs force-implied base linear acceleration (thesis Fig. 5.6), per axis.
+  terminal(1000, 800, "base_acceleration");
+  s += "set multiplot layout 3,1 title 'Base acceleration: planned vs implied by the forces "
+       "(m^{-1} {/Symbol S} f - g); dots: dynamics constraint nodes: " + title_suffix + "'\n";
+  const char* axes[] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    clear_objects();
+    shade_flights("#fdf0e2");
+    s += (k == 2 ? "set xlabel 'time t [s]'\n" : "unset xlabel\n");
+    s += std::string("set ylabel '") + "{/:Italic a}_" + axes[k] + " [m/s^2]'\n";
+    s += "plot " + D + " index 0 using 1:" + std::to_string(8 + k) +
+         " w l lw 2 lc rgb '#111111' t 'planned', '' index 0 using 1:" + std::to_string(11 + k) +
+         " w l lw 1.8 dt 2 lc rgb '#d62728' t 'from forces', '' index 1 using 1:" +
+         std::to_string(2 + k) + " w p pt 7 ps 0.6 lc rgb '#d62728' t 'nodes'\n";
+  }
+  s += "unset multiplot\n";
+  s += "unset output\n";
+  return {data, s};
+}
+
+PlotReport WritePlots(const std::string& dir, const Problem& problem, const Trajectory& traj) {
+  const auto start = std::chrono::steady_clock::now();
+  PlotReport report;
+  if (FindProgram("gnuplot").empty()) {
+    report.warnings.push_back(
+        "the gnuplot program was not found in PATH (Debian package gnuplot-nox): no plots were "
+        "written");
+    return report;
+  }
+  const fs::path plots = fs::path(dir) / "plots";
+  fs::create_directories(plots);
+  const std::string tag = ".tmp." + std::to_string(getpid());
+  const fs::path data_file = plots / ("plot_data" + tag + ".dat");
+  const fs::path script_file = plots / ("plot" + tag + ".gp");
+  const PlotScript ps = MakePlotScript(problem, traj, data_file.string(),
+                                       (plots / "").string(), ".png" + tag);
+  WriteFileAtomic(data_file.string(), ps.data);
+  WriteFileAtomic(script_file.string(), ps.script);
+  const ProgramResult r = RunProgram({"gnuplot", script_file.string()});
+  fs::remove(data_file);
+  fs::remove(script_file);
+  std::string problems;
+  for (const std::string& name : PlotNames()) {
+    const fs::path tmp = plots / (name.substr(0, name.size() - 4) + ".png" + tag);
+    std::error_code ec;
+    if (r.started && r.exit_code == 0 && fs::is_regular_file(tmp, ec) && fs::file_size(tmp, ec) > 0) {
+      fs::rename(tmp, plots / name);
+      report.written.push_back("plots/" + name);
+    } else {
+      fs::remove(tmp, ec);
+      problems += (problems.empty() ? "" : ", ") + name;
+    }
+  }
+  if (!problems.empty()) {
+    std::string out = r.output;
+    if (out.size() > 600) out = "..." + out.substr(out.size() - 600);
+    report.warnings.push_back("plots not written (" + problems + "): gnuplot " +
+                              (r.started ? "exited with " + std::to_string(r.exit_code) : "did not start") +
+                              (out.empty() ? "" : ": " + out));
+  }
+  report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace towr

@@ -1,0 +1,255 @@
+#include "render/render_motion.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <regex>
+#include <stdexcept>
+
+#include "render/gl_renderer.h"
+#include "render/image.h"
+#include "render/subprocess.h"
+
+namespace towr {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a) {
+  return std::chrono::duration<double>(Clock::now() - a).count();
+}
+
+void Rgb8(const float c[3], uint8_t out[3]) {
+  for (int k = 0; k < 3; ++k) out[k] = static_cast<uint8_t>(std::lround(255 * c[k]));
+}
+
+void FillRect(Image& img, int x0, int y0, int x1, int y1, const uint8_t c[3]) {
+  for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y) {
+    for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x) {
+      uint8_t* p = img.Pixel(x, y);
+      p[0] = c[0];
+      p[1] = c[1];
+      p[2] = c[2];
+    }
+  }
+}
+
+std::string FrameName(int k) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06d.png", k);
+  return name;
+}
+
+/// Runs ffmpeg; on failure returns its last output lines.
+std::string Ffmpeg(const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-y"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const ProgramResult r = RunProgram(argv);
+  if (!r.started) return r.output;
+  if (r.exit_code != 0) {
+    std::string out = r.output;
+    if (out.size() > 600) out = "..." + out.substr(out.size() - 600);
+    return "ffmpeg exited with " + std::to_string(r.exit_code) + ": " + out;
+  }
+  return "";
+}
+
+std::string FormatNumber(double v, const char* fmt) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, v);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<double> FrameTimes(double t_begin, double t_end, double fps) {
+  if (!(fps > 0)) throw std::invalid_argument("fps must be > 0");
+  std::vector<double> times;
+  const int n = static_cast<int>(std::floor((t_end - t_begin) * fps + 1e-6));
+  for (int k = 0; k <= n; ++k) times.push_back(t_begin + k / fps);
+  return times;
+}
+
+struct MotionRenderer::Gl {
+  FrameRenderer renderer;
+  TextPainter text;
+  Gl(int w, int h, int samples) : renderer(w, h, samples) {}
+};
+
+MotionRenderer::MotionRenderer(const Problem& problem, const Trajectory& trajectory, int width,
+                               int height, CameraView view, int msaa_samples)
+    : scene_(problem, trajectory), view_(view), gl_(new Gl(width, height, msaa_samples)) {
+  const std::vector<const TriMesh*> meshes = scene_.Meshes();
+  int* fields[] = {&handles_.terrain, &handles_.body,   &handles_.com_path, &handles_.footholds,
+                   &handles_.sphere,  &handles_.cylinder, &handles_.cone};
+  for (size_t i = 0; i < meshes.size(); ++i) *fields[i] = gl_->renderer.AddMesh(*meshes[i]);
+}
+
+MotionRenderer::~MotionRenderer() = default;
+
+std::string MotionRenderer::Description() const { return gl_->renderer.Description(); }
+
+std::string MotionRenderer::LabelWarning() const {
+  return gl_->text.ok() ? "" : gl_->text.error() + ": frames have no labels";
+}
+
+void MotionRenderer::Draw(double t, Image* image) {
+  gl_->renderer.Render(scene_.FrameAt(t, view_, handles_), image);
+}
+
+void MotionRenderer::DrawLabelled(double t, Image* image, const std::string& status_note) {
+  Draw(t, image);
+  Label(t, image, status_note);
+}
+
+void MotionRenderer::Label(double t, Image* image, const std::string& status_note) const {
+  const TextPainter& text = gl_->text;
+  if (!text.ok()) return;
+  Image& img = *image;
+  const int H = img.height;
+  const int big = std::max(12, H / 24), small = std::max(10, H / 40);
+  const uint8_t ink[3] = {25, 28, 34};
+  const double t_total = scene_.t_end();
+  const std::string time_label = "t = " + FormatNumber(t, "%.2f") + " s  / " +
+                                 FormatNumber(t_total, "%.2f") + " s";
+  const int margin = std::max(6, H / 45);
+  int y = margin + big;
+  text.Draw(img, margin, y, time_label, big, ink, true);
+  const Problem& p = scene_.problem();
+  const std::string line2 = p.name + "  -  " + p.robot.name + " on " +
+                            TerrainTypeName(p.terrain.type) + ", " +
+                            FormulationName(p.formulation);
+  y += small + margin;
+  text.Draw(img, margin, y, line2, small, ink, true);
+  if (!status_note.empty()) {
+    const uint8_t red[3] = {200, 20, 20};
+    y += small + margin;
+    text.Draw(img, margin, y, status_note, small, red, true);
+  }
+
+  // Legend, bottom left: colour swatch + meaning.
+  struct Entry {
+    const float* color;
+    const char* label;
+  };
+  const Entry entries[] = {{SceneColors::kStanceFoot, "foot in contact"},
+                           {SceneColors::kSwingFoot, "foot in swing"},
+                           {SceneColors::kForce, "contact force (weight = standing height)"},
+                           {SceneColors::kFoothold, "foothold"},
+                           {SceneColors::kComPath, "base (CoM) path"}};
+  int x = margin;
+  const int ly = H - margin;
+  for (const Entry& e : entries) {
+    uint8_t c[3];
+    Rgb8(e.color, c);
+    const int sw = small;
+    const uint8_t frame[3] = {40, 40, 40};
+    FillRect(img, x - 1, ly - sw - 1, x + sw + 1, ly + 1, frame);
+    FillRect(img, x, ly - sw, x + sw, ly, c);
+    x += sw + small / 2;
+    x += text.Draw(img, x, ly - small / 6, e.label, small, ink, true) + small;
+    if (x > img.width - 10 * small) break;
+  }
+}
+
+RenderReport RenderMotion(const std::string& dir, const Problem& problem,
+                          const Trajectory& trajectory, const RenderOptions& options,
+                          const std::function<void(int, int)>& progress) {
+  if (options.width <= 0 || options.height <= 0 || options.width % 2 || options.height % 2) {
+    throw std::invalid_argument("frame size must be positive and even (H.264), got " +
+                                std::to_string(options.width) + "x" +
+                                std::to_string(options.height));
+  }
+  RenderReport report;
+  if (!options.frames && !options.video) return report;
+  const fs::path out(dir);
+  const fs::path frames_dir =
+      options.frames ? out / "frames" : out / (".frames.tmp." + std::to_string(getpid()));
+  fs::create_directories(frames_dir);
+  // Remove the frames of an earlier rendering (another fps leaves a different count).
+  static const std::regex kFrameFile("[0-9]{6}\\.png");
+  for (const auto& entry : fs::directory_iterator(frames_dir)) {
+    if (entry.is_regular_file() &&
+        std::regex_match(entry.path().filename().string(), kFrameFile)) {
+      fs::remove(entry.path());
+    }
+  }
+
+  MotionRenderer renderer(problem, trajectory, options.width, options.height, options.view,
+                           options.msaa_samples);
+  report.renderer = renderer.Description();
+  if (const std::string w = renderer.LabelWarning(); !w.empty()) report.warnings.push_back(w);
+  const MotionScene& scene = renderer.scene();
+  const std::vector<double> times = FrameTimes(scene.t_begin(), scene.t_end(), options.fps);
+
+  // Drawing and labelling (this thread) overlap with the PNG encoding of the previous frame
+  // (a second thread).
+  Image images[2];
+  std::future<void> pending;
+  for (size_t k = 0; k < times.size(); ++k) {
+    Image& img = images[k % 2];
+    const auto t0 = Clock::now();
+    renderer.Draw(times[k], &img);
+    report.draw_s += Seconds(t0);
+    const auto t1 = Clock::now();
+    renderer.Label(times[k], &img, options.status_note);
+    if (pending.valid()) pending.get();
+    pending = std::async(std::launch::async,
+                         [&img, path = (frames_dir / FrameName(k)).string()] { WritePng(path, img, 1); });
+    report.png_s += Seconds(t1);
+    if (progress) progress(static_cast<int>(k + 1), static_cast<int>(times.size()));
+  }
+  if (pending.valid()) pending.get();
+  report.n_frames = static_cast<int>(times.size());
+  if (options.frames) report.written.push_back("frames/ (" + std::to_string(times.size()) + ")");
+
+  if (options.video) {
+    const auto t0 = Clock::now();
+    if (FindProgram("ffmpeg").empty()) {
+      report.warnings.push_back(
+          "the ffmpeg program was not found in PATH (Debian package ffmpeg): motion.mp4 and "
+          "motion.gif were not written" +
+          std::string(options.frames ? "; the frames are in frames/" : ""));
+    } else {
+      const std::string pattern = (frames_dir / "%06d.png").string();
+      const std::string fps = FormatNumber(options.fps, "%.6g");
+      const std::string mp4_tmp = (out / ("motion.tmp." + std::to_string(getpid()) + ".mp4")).string();
+      std::string err = Ffmpeg({"-framerate", fps, "-i", pattern, "-c:v", "libx264", "-preset",
+                                "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-movflags",
+                                "+faststart", mp4_tmp});
+      if (err.empty()) {
+        fs::rename(mp4_tmp, out / "motion.mp4");
+        report.written.push_back("motion.mp4");
+      } else {
+        fs::remove(mp4_tmp);
+        report.warnings.push_back("motion.mp4 was not written: " + err);
+      }
+      const double gif_fps = std::min(options.fps, options.gif_max_fps);
+      const int gif_w = std::min(options.width, options.gif_max_width);
+      const std::string filter = "fps=" + FormatNumber(gif_fps, "%.6g") + ",scale=" +
+                                 std::to_string(gif_w) +
+                                 ":-2:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff"
+                                 "[p];[b][p]paletteuse=dither=bayer:bayer_scale=4";
+      const std::string gif_tmp = (out / ("motion.tmp." + std::to_string(getpid()) + ".gif")).string();
+      err = Ffmpeg({"-framerate", fps, "-i", pattern, "-vf", filter, "-loop", "0", gif_tmp});
+      if (err.empty()) {
+        fs::rename(gif_tmp, out / "motion.gif");
+        report.written.push_back("motion.gif");
+      } else {
+        fs::remove(gif_tmp);
+        report.warnings.push_back("motion.gif was not written: " + err);
+      }
+    }
+    report.video_s = Seconds(t0);
+  }
+  if (!options.frames) fs::remove_all(frames_dir);
+  return report;
+}
+
+}  // namespace towr

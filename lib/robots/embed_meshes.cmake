@@ -1,0 +1,12 @@
+# Writes a .cc file that holds every lib/robots/meshes/* file as a string literal.
+set(content "// Generated from lib/robots/meshes/*. Do not edit.\n#include \"robots/builtin_meshes.h\"\nnamespace towr {\nconst std::vector<BuiltinMesh>& BuiltinMeshes() {\n  static const std::vector<BuiltinMesh> kMeshes = {\n")
+string(REPLACE " " ";" files "${IN}")
+list(SORT files)
+foreach(f ${files})
+  get_filename_component(name ${f} NAME)
+  file(READ ${f} text)
+  set(content "${content}    {\"${name}\", R\"__mesh__(${text})__mesh__\"},\n")
+endforeach()
+set(content "${content}  };\n  return kMeshes;\n}\n}  // namespace towr\n")
+file(WRITE ${OUT}.tmp "${content}")
+file(RENAME ${OUT}.tmp ${OUT})
