@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <future>
 #include <iostream>
 
 #include "commands.h"
@@ -30,6 +31,12 @@ int RenderOutputs(const std::string& dir, const Problem& problem, const Trajecto
   std::vector<std::string> written, warnings;
   char line[256];
   try {
+    // The plots (a gnuplot child process) are made while the frames are drawn.
+    std::future<PlotReport> plots;
+    if (request.plots) {
+      plots = std::async(std::launch::async,
+                         [&] { return WritePlots(dir, problem, trajectory); });
+    }
     if (request.frames || request.video) {
       const bool show = request.progress && !quiet && isatty(fileno(stderr));
       const RenderReport r = RenderMotion(
@@ -51,8 +58,8 @@ int RenderOutputs(const std::string& dir, const Problem& problem, const Trajecto
         out << line;
       }
     }
-    if (request.plots) {
-      const PlotReport p = WritePlots(dir, problem, trajectory);
+    if (plots.valid()) {
+      const PlotReport p = plots.get();
       written.insert(written.end(), p.written.begin(), p.written.end());
       warnings.insert(warnings.end(), p.warnings.begin(), p.warnings.end());
     }

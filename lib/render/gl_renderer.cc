@@ -14,65 +14,68 @@ namespace towr {
 
 namespace {
 
+// Lighting (hemisphere ambient + Lambert + Blinn-Phong highlight, two-sided) and fog are
+// computed per vertex (the shapes are finely tessellated); only the grid lines are per pixel.
+// llvmpipe's cost grows with every interpolated value: per-pixel lighting doubled the drawing
+// time for no visible gain.
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_proj;
-out vec3 v_world;
-out vec3 v_normal;
+uniform vec3 u_eye;
+uniform vec3 u_light_dir;
+uniform vec2 u_fog;
+uniform float u_specular;
+out vec2 v_xy;
+out float v_light;
+out float v_spec;
+out float v_fog;
 void main() {
   vec4 w = u_model * vec4(a_pos, 1.0);
-  v_world = w.xyz;
-  v_normal = u_normal_matrix * a_normal;
+  v_xy = w.xy;
+  vec3 n = normalize(u_normal_matrix * a_normal);
+  vec3 to_eye = u_eye - w.xyz;
+  float dist = length(to_eye);
+  vec3 v = to_eye / max(dist, 1e-6);
+  if (dot(n, v) < 0.0) n = -n;
+  v_light = 0.35 + 0.10 * n.z + 0.62 * max(dot(n, u_light_dir), 0.0);
+  float s = max(dot(n, normalize(u_light_dir + v)), 0.0);
+  s *= s; s *= s; s *= s; s *= s; s *= s;  // s^32
+  v_spec = u_specular * s;
+  v_fog = 0.8 * clamp((dist - u_fog.x) / max(u_fog.y - u_fog.x, 1e-3), 0.0, 1.0);
   gl_Position = u_view_proj * w;
 }
 )";
 
 const char* kFragmentShader = R"(#version 330 core
-in vec3 v_world;
-in vec3 v_normal;
+in vec2 v_xy;
+in float v_light;
+in float v_spec;
+in float v_fog;
 uniform vec3 u_color;
-uniform vec3 u_eye;
-uniform vec3 u_light_dir;
 uniform vec3 u_background;
-uniform float u_specular;
 uniform int u_grid;
-uniform vec2 u_fog;
 out vec4 frag_color;
 
-// 1 on a grid line of the given spacing [m], anti-aliased over ~width pixels; fades out where
-// the lines would be closer than a few pixels (steep walls, far away).
-float GridLine(vec2 p, float spacing, float width) {
-  vec2 c = p / spacing;
-  vec2 d = fwidth(c);
-  vec2 g = abs(fract(c - 0.5) - 0.5) / max(d, vec2(1e-6));
-  float line = 1.0 - clamp(min(g.x, g.y) / width, 0.0, 1.0);
-  float fade = clamp(1.5 - 6.0 * max(d.x, d.y), 0.0, 1.0);
-  return line * fade;
-}
-
 void main() {
-  vec3 n = normalize(v_normal);
-  vec3 v = normalize(u_eye - v_world);
-  if (dot(n, v) < 0.0) n = -n;
   vec3 base = u_color;
   if (u_grid == 1) {
-    float minor = GridLine(v_world.xy, 0.1, 0.9);
-    float major = GridLine(v_world.xy, 1.0, 1.4);
+    // Grid lines every 0.1 m (faint) and 1 m, anti-aliased over about one pixel, fading out
+    // where lines would be closer than a few pixels (steep walls, far away).
+    vec2 c = v_xy * 10.0;
+    vec2 d = max(fwidth(c), vec2(1e-6));
+    vec2 g_minor = abs(fract(c - 0.5) - 0.5) / d;
+    vec2 g_major = abs(fract(0.1 * c - 0.5) - 0.5) / (0.1 * d);
+    float fade = clamp(1.5 - 6.0 * max(d.x, d.y), 0.0, 1.0);
+    float minor = (1.0 - clamp(min(g_minor.x, g_minor.y) / 0.9, 0.0, 1.0)) * fade;
+    float major = (1.0 - clamp(min(g_major.x, g_major.y) / 1.4, 0.0, 1.0)) *
+                  clamp(1.5 - 0.6 * max(d.x, d.y), 0.0, 1.0);
     base = mix(base, base * 0.8, minor);
     base = mix(base, vec3(0.30, 0.32, 0.36), 0.85 * major);
   }
-  vec3 l = normalize(u_light_dir);
-  float diffuse = max(dot(n, l), 0.0);
-  float hemi = 0.5 + 0.5 * n.z;
-  vec3 h = normalize(l + v);
-  float spec = u_specular * pow(max(dot(n, h), 0.0), 40.0);
-  vec3 color = base * (0.25 + 0.20 * hemi + 0.62 * diffuse) + vec3(spec);
-  float dist = length(u_eye - v_world);
-  float fog = clamp((dist - u_fog.x) / max(u_fog.y - u_fog.x, 1e-3), 0.0, 1.0);
-  color = mix(color, u_background, 0.8 * fog);
+  vec3 color = mix(base * v_light + vec3(v_spec), u_background, v_fog);
   frag_color = vec4(clamp(color, 0.0, 1.0), 1.0);
 }
 )";

@@ -253,14 +253,9 @@ Eigen::Affine3f SegmentTransform(const Eigen::Vector3f& a, const Eigen::Vector3f
 TriMesh MakeTube(const std::vector<Eigen::Vector3f>& points, float radius, int slices) {
   TriMesh m;
   const TriMesh cylinder = MakeCylinder(slices);
-  const TriMesh joint = MakeSphere(slices, slices / 2);
   for (size_t i = 0; i + 1 < points.size(); ++i) {
     if ((points[i + 1] - points[i]).norm() < 1e-6f) continue;
     m.Append(cylinder, SegmentTransform(points[i], points[i + 1], radius));
-    Eigen::Affine3f S = Eigen::Affine3f::Identity();
-    S.translation() = points[i + 1];
-    S.linear() *= radius;
-    m.Append(joint, S);
   }
   return m;
 }

@@ -41,8 +41,9 @@ TriMesh MakeCone(int slices = 20);
 TriMesh MakeTerrainMesh(const Terrain& terrain, double x0, double x1, double y0, double y1,
                         double fine = 0.01, double coarse = 0.25, double tol = 0.001);
 
-/// A tube of radius r along a polyline (for the CoM path): one cylinder per segment with
-/// `slices` sides, and a sphere at every joint. Segments shorter than 1e-6 m are skipped.
+/// A tube of radius r along a polyline (for the CoM path): one capped cylinder per segment
+/// with `slices` sides (the caps close the small gaps at the bends). Segments shorter than
+/// 1e-6 m are skipped.
 TriMesh MakeTube(const std::vector<Eigen::Vector3f>& points, float radius, int slices = 8);
 
 /// The rigid transform that maps the unit z-axis segment [0,1] to the segment from `a` to `b`

@@ -219,31 +219,37 @@ RenderReport RenderMotion(const std::string& dir, const Problem& problem,
     } else {
       const std::string pattern = (frames_dir / "%06d.png").string();
       const std::string fps = FormatNumber(options.fps, "%.6g");
-      const std::string mp4_tmp = (out / ("motion.tmp." + std::to_string(getpid()) + ".mp4")).string();
-      std::string err = Ffmpeg({"-framerate", fps, "-i", pattern, "-c:v", "libx264", "-preset",
-                                "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-movflags",
-                                "+faststart", mp4_tmp});
-      if (err.empty()) {
-        fs::rename(mp4_tmp, out / "motion.mp4");
-        report.written.push_back("motion.mp4");
-      } else {
-        fs::remove(mp4_tmp);
-        report.warnings.push_back("motion.mp4 was not written: " + err);
-      }
+      const std::string tag = ".tmp." + std::to_string(getpid());
+      const std::string mp4_tmp = (out / ("motion" + tag + ".mp4")).string();
+      const std::string gif_tmp = (out / ("motion" + tag + ".gif")).string();
       const double gif_fps = std::min(options.fps, options.gif_max_fps);
       const int gif_w = std::min(options.width, options.gif_max_width);
       const std::string filter = "fps=" + FormatNumber(gif_fps, "%.6g") + ",scale=" +
                                  std::to_string(gif_w) +
                                  ":-2:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff"
                                  "[p];[b][p]paletteuse=dither=bayer:bayer_scale=4";
-      const std::string gif_tmp = (out / ("motion.tmp." + std::to_string(getpid()) + ".gif")).string();
-      err = Ffmpeg({"-framerate", fps, "-i", pattern, "-vf", filter, "-loop", "0", gif_tmp});
-      if (err.empty()) {
+      // The two encodings are independent: run them at the same time.
+      std::future<std::string> gif = std::async(std::launch::async, [&] {
+        return Ffmpeg({"-framerate", fps, "-i", pattern, "-vf", filter, "-loop", "0", gif_tmp});
+      });
+      const std::string mp4_err =
+          Ffmpeg({"-framerate", fps, "-i", pattern, "-c:v", "libx264", "-preset", "superfast",
+                  "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart", mp4_tmp});
+      const std::string gif_err = gif.get();
+      std::error_code ec;
+      if (mp4_err.empty()) {
+        fs::rename(mp4_tmp, out / "motion.mp4");
+        report.written.push_back("motion.mp4");
+      } else {
+        fs::remove(mp4_tmp, ec);
+        report.warnings.push_back("motion.mp4 was not written: " + mp4_err);
+      }
+      if (gif_err.empty()) {
         fs::rename(gif_tmp, out / "motion.gif");
         report.written.push_back("motion.gif");
       } else {
-        fs::remove(gif_tmp);
-        report.warnings.push_back("motion.gif was not written: " + err);
+        fs::remove(gif_tmp, ec);
+        report.warnings.push_back("motion.gif was not written: " + gif_err);
       }
     }
     report.video_s = Seconds(t0);

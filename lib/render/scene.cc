@@ -205,7 +205,7 @@ DrawList MotionScene::FrameAt(double t, CameraView view, const SceneMeshHandles&
 
   // Static scenery.
   DrawItem terrain{h.terrain, Eigen::Affine3f::Identity(), Color(SceneColors::kTerrain), true,
-                   0.05f};
+                   0.0f};
   list.items.push_back(terrain);
   list.items.push_back({h.footholds, Eigen::Affine3f::Identity(), Color(SceneColors::kFoothold),
                         false, 0.1f});
