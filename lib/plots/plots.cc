@@ -193,7 +193,7 @@ PlotScript MakePlotScript(const Problem& problem, const Trajectory& traj,
   s += "set datafile commentschars '#'\n";
   s += "set grid xtics ytics lc rgb '#d0d0d0' lw 0.8\n";
   s += "set border lw 1.0\n";
-  s += "set key outside right top box opaque\n";
+  s += "set key outside right top box opaque spacing 1.3\n";
   s += "set xrange [" + Num(t0) + ":" + Num(t1) + "]\n";
   s += "set mxtics 2\n";
 
@@ -223,7 +223,7 @@ PlotScript MakePlotScript(const Problem& problem, const Trajectory& traj,
   }
   s += "plot NaN notitle\n";
   clear_objects();
-  s += "set grid xtics ytics\nset key outside right top box opaque\n"
+  s += "set grid xtics ytics\nset key outside right top box opaque spacing 1.3\n"
        "set autoscale y\nset ytics auto\n";
 
   // 2. Base position and orientation.
