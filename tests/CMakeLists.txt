@@ -40,3 +40,11 @@ add_test(NAME e2e_reproducible_hyq_walk_flat
                  -DOUT=${CMAKE_BINARY_DIR}/e2e/reproducible_hyq_walk_flat
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.cmake)
 set_tests_properties(e2e_reproducible_hyq_walk_flat PROPERTIES TIMEOUT 300)
+
+# Rendering after a solve (frames, video, plots) and re-rendering the result (issue 4).
+add_test(NAME e2e_render_hopper_flat
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/hopper_flat.yaml
+                 -DOUT=${CMAKE_BINARY_DIR}/e2e/render_hopper_flat
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_render.cmake)
+set_tests_properties(e2e_render_hopper_flat PROPERTIES TIMEOUT 300)

@@ -198,7 +198,7 @@ TEST_F(CliTest, VerifyMissingOrMalformedFilesExit2) {
 }
 
 TEST_F(CliTest, UnavailableCommandsExit2WithMessage) {
-  for (const char* cmd : {"batch a.yaml -j 2", "render results/x --video", "compare a b"}) {
+  for (const char* cmd : {"batch a.yaml -j 2", "compare a b"}) {
     const CliRun r = Run(cmd);
     EXPECT_EQ(r.exit_code, 2) << cmd;
     EXPECT_CONTAINS(r.err, "not available in this version yet");

@@ -181,6 +181,15 @@ RenderReport RenderMotion(const std::string& dir, const Problem& problem,
     }
   }
 
+  // The temporary frames folder (video only) is removed however this function ends.
+  struct RemoveOnExit {
+    fs::path path;
+    ~RemoveOnExit() {
+      std::error_code ec;
+      if (!path.empty()) fs::remove_all(path, ec);
+    }
+  } temporary{options.frames ? fs::path() : frames_dir};
+
   MotionRenderer renderer(problem, trajectory, options.width, options.height, options.view,
                            options.msaa_samples);
   report.renderer = renderer.Description();
@@ -254,7 +263,6 @@ RenderReport RenderMotion(const std::string& dir, const Problem& problem,
     }
     report.video_s = Seconds(t0);
   }
-  if (!options.frames) fs::remove_all(frames_dir);
   return report;
 }
 
