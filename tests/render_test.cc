@@ -418,6 +418,33 @@ TEST(RenderMotion, VideoOnlyLeavesNoFramesAndRejectsOddSizes) {
   EXPECT_THROW(RenderMotion(tmp.path().string(), c.problem, c.traj, opt), std::invalid_argument);
 }
 
+TEST(RenderMotion, WithoutFfmpegWritesTheFramesAndWarns) {
+  TempDir tmp;
+  const StandingCase c = Standing(0.0, 0.3);
+  std::ofstream(tmp.path() / "motion.mp4") << "stale video of an earlier rendering";
+  RenderOptions opt;
+  opt.width = 160;
+  opt.height = 90;
+  opt.fps = 10;
+  const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", tmp.path().c_str(), 1);  // no ffmpeg in there
+  RenderReport rep;
+  EXPECT_NO_THROW(rep = RenderMotion(tmp.path().string(), c.problem, c.traj, opt));
+  setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(rep.n_frames, 4);
+  EXPECT_TRUE(fs::is_regular_file(tmp.path() / "frames" / "000003.png"));
+  EXPECT_FALSE(fs::exists(tmp.path() / "motion.mp4"));
+  ASSERT_EQ(rep.warnings.size(), 1u);
+  EXPECT_NE(rep.warnings[0].find("ffmpeg"), std::string::npos) << rep.warnings[0];
+  // Plots likewise without gnuplot: a warning, nothing written.
+  setenv("PATH", tmp.path().c_str(), 1);
+  const PlotReport plots = WritePlots(tmp.path().string(), c.problem, c.traj);
+  setenv("PATH", saved.c_str(), 1);
+  EXPECT_TRUE(plots.written.empty());
+  ASSERT_EQ(plots.warnings.size(), 1u);
+  EXPECT_NE(plots.warnings[0].find("gnuplot-nox"), std::string::npos) << plots.warnings[0];
+}
+
 TEST(Plots, GnuplotWritesEveryPlot) {
   ASSERT_FALSE(FindProgram("gnuplot").empty()) << "gnuplot (gnuplot-nox) is a declared dependency";
   TempDir tmp;

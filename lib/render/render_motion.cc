@@ -221,6 +221,10 @@ RenderReport RenderMotion(const std::string& dir, const Problem& problem,
   if (options.video) {
     const auto t0 = Clock::now();
     if (FindProgram("ffmpeg").empty()) {
+      // A video of an earlier rendering would no longer match the frames.
+      std::error_code ec;
+      fs::remove(out / "motion.mp4", ec);
+      fs::remove(out / "motion.gif", ec);
       report.warnings.push_back(
           "the ffmpeg program was not found in PATH (Debian package ffmpeg): motion.mp4 and "
           "motion.gif were not written" +
