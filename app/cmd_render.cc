@@ -103,7 +103,9 @@ Command AddRenderCommand(CLI::App& parent) {
             }
             if (!view_ok) {
               std::string views;
-              for (const auto& [v, name] : CameraViewNames()) views += (views.empty() ? "" : ", ") + name;
+              for (const auto& [v, name] : CameraViewNames()) {
+                views += (views.empty() ? "" : ", ") + name;
+              }
               return BadInput("--view: expected one of " + views + ", got '" + opt->view + "'");
             }
 

@@ -327,6 +327,28 @@ TEST_F(FrameTest, MatchesTheGoldenImageWithinTolerance) {
   EXPECT_FALSE(fraction < 0.01 && mean < 2.0) << "a different state passes the golden check";
 }
 
+TEST_F(FrameTest, EveryViewShowsTheRobotAndAntialiasingKeepsThePicture) {
+  const StandingCase c = Standing(0.0);
+  for (const auto& [view, name] : CameraViewNames()) {
+    MotionRenderer r(c.problem, c.traj, kW, kH, view);
+    Image img;
+    r.Draw(0.5, &img);
+    EXPECT_GT(CountBodyPixels(img), kW * kH / 200) << name;
+  }
+  MotionRenderer plain(c.problem, c.traj, kW, kH, CameraView::kThreeQuarter, 1);
+  MotionRenderer smooth(c.problem, c.traj, kW, kH, CameraView::kThreeQuarter, 4);
+  EXPECT_NE(smooth.Description().find("MSAA"), std::string::npos) << smooth.Description();
+  Image a, b;
+  plain.Draw(0.5, &a);
+  smooth.Draw(0.5, &b);
+  double fraction = 0, mean = 0;
+  Compare(a, b, 0, &fraction, &mean);
+  EXPECT_GT(fraction, 0.0) << "multisampling changed no pixel";
+  EXPECT_LT(mean, 4.0) << "multisampling changed the picture, not only its edges";
+  const double na = CountBodyPixels(a), nb = CountBodyPixels(b);
+  EXPECT_NEAR(nb / na, 1.0, 0.15);
+}
+
 TEST_F(FrameTest, LabelsAddTheTimeText) {
   const StandingCase c = Standing(0.0);
   MotionRenderer r(c.problem, c.traj, kW, kH);
@@ -491,7 +513,8 @@ TEST(Plots, ScriptPlotsForceImpliedAcceleration) {
 
 /// Runs the towr-cli binary; returns the exit code.
 int RunCli(const std::string& args, std::string* err = nullptr) {
-  const std::string errfile = fs::temp_directory_path() / ("towr_render_cli_" + std::to_string(getpid()) + ".err");
+  const std::string errfile =
+      fs::temp_directory_path() / ("towr_render_cli_" + std::to_string(getpid()) + ".err");
   const std::string cmd = "'" + std::string(TOWR_CLI_PATH) + "' " + args + " >/dev/null 2>'" +
                           errfile + "' </dev/null";
   const int status = std::system(cmd.c_str());

@@ -161,8 +161,9 @@ PlotScript MakePlotScript(const Problem& problem, const Trajectory& traj,
 
   const auto flights = FlightIntervals(traj);
   const auto stances = StanceIntervals(traj, n_feet);
-  const std::string title_suffix = Plain(problem.name) + " ({/:Italic " + Plain(problem.robot.name) +
-                                   "} on " + Plain(TerrainTypeName(problem.terrain.type)) + ")";
+  const std::string title_suffix = Plain(problem.name) + " ({/:Italic " +
+                                   Plain(problem.robot.name) + "} on " +
+                                   Plain(TerrainTypeName(problem.terrain.type)) + ")";
   const std::string D = Quote(data_file);
   std::string s;
   auto terminal = [&](int w, int h, const std::string& name) {
@@ -266,9 +267,10 @@ PlotScript MakePlotScript(const Problem& problem, const Trajectory& traj,
     shade_stance(i);
     s += (i + 1 == n_feet ? "set xlabel 'time t [s]'\n" : "unset xlabel\n");
     s += "set ylabel " + Quote(Plain(traj.foot_names[i]) + " force [N]") + "\n";
-    s += "plot " + D + " index 0 using 1:" + col(i, 2) + " w l lw 1.5 lc rgb '#1f77b4' t 'f_x', '' "
-         "index 0 using 1:" + col(i, 3) + " w l lw 1.5 lc rgb '#2ca02c' t 'f_y', '' index 0 using 1:" +
-         col(i, 4) + " w l lw 2 lc rgb '#d62728' t 'f_z'\n";
+    s += "plot " + D + " index 0 using 1:" + col(i, 2) +
+         " w l lw 1.5 lc rgb '#1f77b4' t 'f_x', '' index 0 using 1:" + col(i, 3) +
+         " w l lw 1.5 lc rgb '#2ca02c' t 'f_y', '' index 0 using 1:" + col(i, 4) +
+         " w l lw 2 lc rgb '#d62728' t 'f_z'\n";
   }
   s += "unset multiplot\n";
   clear_objects();
@@ -318,7 +320,9 @@ PlotReport WritePlots(const std::string& dir, const Problem& problem, const Traj
   for (const std::string& name : PlotNames()) {
     const fs::path tmp = plots / (name.substr(0, name.size() - 4) + ".png" + tag);
     std::error_code ec;
-    if (r.started && r.exit_code == 0 && fs::is_regular_file(tmp, ec) && fs::file_size(tmp, ec) > 0) {
+    const bool made = r.started && r.exit_code == 0 && fs::is_regular_file(tmp, ec) &&
+                      fs::file_size(tmp, ec) > 0;
+    if (made) {
       fs::rename(tmp, plots / name);
       report.written.push_back("plots/" + name);
     } else {
@@ -329,8 +333,9 @@ PlotReport WritePlots(const std::string& dir, const Problem& problem, const Traj
   if (!problems.empty()) {
     std::string out = r.output;
     if (out.size() > 600) out = "..." + out.substr(out.size() - 600);
-    report.warnings.push_back("plots not written (" + problems + "): gnuplot " +
-                              (r.started ? "exited with " + std::to_string(r.exit_code) : "did not start") +
+    const std::string how =
+        r.started ? "exited with " + std::to_string(r.exit_code) : "did not start";
+    report.warnings.push_back("plots not written (" + problems + "): gnuplot " + how +
                               (out.empty() ? "" : ": " + out));
   }
   report.seconds =

@@ -12,14 +12,14 @@ namespace towr {
 
 /// Draws DrawLists into images of a fixed size. One per thread; it owns its OSMesa context and
 /// makes it current in every call. Meshes are uploaded once (AddMesh) and drawn many times.
-/// Shading: per-pixel Lambert + hemisphere ambient + Blinn-Phong highlight, two-sided (user
-/// meshes with inconsistent winding still look right), a world-xy grid on items with `grid`,
-/// distance fog, and 4x multisampling when available.
+/// Shading: Lambert + hemisphere ambient + Blinn-Phong highlight per vertex, two-sided (user
+/// meshes with inconsistent winding still look right), a world-xy grid per pixel on items with
+/// `grid`, distance fog, and optional multisampling (msaa_samples > 1, when available).
 class FrameRenderer {
  public:
   /// Creates a `width` x `height` context (OpenGL 3.3 core). Throws std::runtime_error if
   /// OSMesa cannot create it or the shaders do not compile (the message says which).
-  FrameRenderer(int width, int height, int msaa_samples = 4);
+  FrameRenderer(int width, int height, int msaa_samples = 1);
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;

@@ -38,8 +38,7 @@ TriMesh Convert(const aiScene* scene, const std::string& name, const char* error
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;
-      out.indices.insert(out.indices.end(),
-                         {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+      for (int k = 0; k < 3; ++k) out.indices.push_back(base + face.mIndices[k]);
     }
   }
   if (out.indices.empty()) throw std::runtime_error(name + ": the mesh file has no triangles");

@@ -209,8 +209,8 @@ RenderReport RenderMotion(const std::string& dir, const Problem& problem,
     const auto t1 = Clock::now();
     renderer.Label(times[k], &img, options.status_note);
     if (pending.valid()) pending.get();
-    pending = std::async(std::launch::async,
-                         [&img, path = (frames_dir / FrameName(k)).string()] { WritePng(path, img, 1); });
+    const std::string path = (frames_dir / FrameName(k)).string();
+    pending = std::async(std::launch::async, [&img, path] { WritePng(path, img, 1); });
     report.png_s += Seconds(t1);
     if (progress) progress(static_cast<int>(k + 1), static_cast<int>(times.size()));
   }

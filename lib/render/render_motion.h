@@ -44,7 +44,8 @@ std::vector<double> FrameTimes(double t_begin, double t_end, double fps);
 /// dir/frames (old NNNNNN.png files there are removed first); if `options.frames` is false
 /// they are drawn into a temporary folder that is removed after the video is made. The video
 /// files are written atomically. Without the ffmpeg program the frames are still written, a
-/// warning says so, and a motion.mp4/.gif of an earlier rendering is removed. `progress(done, total)` is called after every frame if given.
+/// warning says so, and a motion.mp4/.gif of an earlier rendering is removed.
+/// `progress(done, total)` is called after every frame if given.
 /// Throws std::runtime_error (OSMesa, mesh, file system) or std::invalid_argument (options).
 RenderReport RenderMotion(const std::string& dir, const Problem& problem,
                           const Trajectory& trajectory, const RenderOptions& options,

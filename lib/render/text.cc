@@ -76,7 +76,9 @@ int TextPainter::Draw(Image& image, int x, int y, const std::string& text, int p
         const int a = bm.buffer[row * bm.pitch + col];
         if (a == 0) continue;
         uint8_t* p = image.Pixel(xx, yy);
-        for (int k = 0; k < 3; ++k) p[k] = static_cast<uint8_t>((rgb[k] * a + p[k] * (255 - a)) / 255);
+        for (int k = 0; k < 3; ++k) {
+          p[k] = static_cast<uint8_t>((rgb[k] * a + p[k] * (255 - a)) / 255);
+        }
       }
     }
     pen += static_cast<int>(g->advance.x >> 6);
