@@ -28,6 +28,7 @@ struct RenderCliOptions {
   double fps = 0;
   std::string view = "three_quarter";
   bool antialias = false;
+  bool draw_only = false;
   bool quiet = false;
 };
 
@@ -52,6 +53,8 @@ Command AddRenderCommand(CLI::App& parent) {
       ->type_name("VIEW");
   sub->add_flag("--antialias", opt->antialias,
                 "4x multisampling: smoother edges, about 2.5x the drawing time");
+  sub->add_flag("--draw-only", opt->draw_only,
+                "Benchmark: draw and label every frame, write nothing, report the timing");
   sub->add_flag("-q,--quiet", opt->quiet, "Print only warnings and errors");
   sub->footer(
       "Without --frames/--video/--plots: everything (frames and video as output.render.frames/\n"
@@ -80,6 +83,7 @@ Command AddRenderCommand(CLI::App& parent) {
             req.fps = opt->fps > 0 ? opt->fps : rc.fps;
             req.progress = true;
             req.msaa_samples = opt->antialias ? 4 : 1;
+            req.draw_only = opt->draw_only;
             if (!opt->size.empty()) {
               static const std::regex kSize("([0-9]{1,5})x([0-9]{1,5})");
               std::smatch m;

@@ -27,17 +27,18 @@ int RenderOutputs(const std::string& dir, const Problem& problem, const Trajecto
   options.fps = request.fps;
   options.view = request.view;
   options.msaa_samples = request.msaa_samples;
+  options.draw_only = request.draw_only;
   options.status_note = request.status_note;
   std::vector<std::string> written, warnings;
   char line[256];
   try {
     // The plots (a gnuplot child process) are made while the frames are drawn.
     std::future<PlotReport> plots;
-    if (request.plots) {
+    if (request.plots && !request.draw_only) {
       plots = std::async(std::launch::async,
                          [&] { return WritePlots(dir, problem, trajectory); });
     }
-    if (request.frames || request.video) {
+    if (request.frames || request.video || request.draw_only) {
       const bool show = request.progress && !quiet && isatty(fileno(stderr));
       const RenderReport r = RenderMotion(
           dir, problem, trajectory, options,
@@ -51,7 +52,7 @@ int RenderOutputs(const std::string& dir, const Problem& problem, const Trajecto
       warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
       if (!quiet) {
         std::snprintf(line, sizeof(line),
-                      "render:      %d frames %dx%d at %g fps: draw %.2f s (%.0f frames/s), png "
+                      "render:      %d frames %dx%d at %g fps: draw %.2f s (%.0f frames/s), write "
                       "%.2f s, video %.2f s\n",
                       r.n_frames, options.width, options.height, options.fps, r.draw_s,
                       r.draw_s > 0 ? r.n_frames / r.draw_s : 0.0, r.png_s, r.video_s);

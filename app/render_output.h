@@ -19,6 +19,7 @@ struct RenderRequest {
   double fps = 30;
   CameraView view = CameraView::kThreeQuarter;
   int msaa_samples = 1;     ///< 4: anti-aliased (slower)
+  bool draw_only = false;   ///< benchmark: draw every frame, write nothing
   std::string status_note;  ///< shown on the frames (e.g. not converged)
   bool progress = false;    ///< a "rendering k/n" line on stderr (terminal)
 };

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <future>
+#include <memory>
 #include <regex>
 #include <stdexcept>
 
@@ -44,20 +45,6 @@ std::string FrameName(int k) {
   char name[32];
   std::snprintf(name, sizeof(name), "%06d.png", k);
   return name;
-}
-
-/// Runs ffmpeg; on failure returns its last output lines.
-std::string Ffmpeg(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {"ffmpeg", "-hide_banner", "-loglevel", "error", "-y"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const ProgramResult r = RunProgram(argv);
-  if (!r.started) return r.output;
-  if (r.exit_code != 0) {
-    std::string out = r.output;
-    if (out.size() > 600) out = "..." + out.substr(out.size() - 600);
-    return "ffmpeg exited with " + std::to_string(r.exit_code) + ": " + out;
-  }
-  return "";
 }
 
 std::string FormatNumber(double v, const char* fmt) {
@@ -167,28 +154,37 @@ RenderReport RenderMotion(const std::string& dir, const Problem& problem,
                                 std::to_string(options.height));
   }
   RenderReport report;
+  if (options.draw_only) {
+    MotionRenderer renderer(problem, trajectory, options.width, options.height, options.view,
+                            options.msaa_samples);
+    report.renderer = renderer.Description();
+    const MotionScene& scene = renderer.scene();
+    Image img;
+    for (const double t : FrameTimes(scene.t_begin(), scene.t_end(), options.fps)) {
+      const auto t0 = Clock::now();
+      renderer.Draw(t, &img);
+      report.draw_s += Seconds(t0);
+      const auto t1 = Clock::now();
+      renderer.Label(t, &img, options.status_note);
+      report.png_s += Seconds(t1);
+      ++report.n_frames;
+    }
+    return report;
+  }
   if (!options.frames && !options.video) return report;
   const fs::path out(dir);
-  const fs::path frames_dir =
-      options.frames ? out / "frames" : out / (".frames.tmp." + std::to_string(getpid()));
-  fs::create_directories(frames_dir);
-  // Remove the frames of an earlier rendering (another fps leaves a different count).
-  static const std::regex kFrameFile("[0-9]{6}\\.png");
-  for (const auto& entry : fs::directory_iterator(frames_dir)) {
-    if (entry.is_regular_file() &&
-        std::regex_match(entry.path().filename().string(), kFrameFile)) {
-      fs::remove(entry.path());
+  const fs::path frames_dir = out / "frames";
+  if (options.frames) {
+    fs::create_directories(frames_dir);
+    // Remove the frames of an earlier rendering (another fps leaves a different count).
+    static const std::regex kFrameFile("[0-9]{6}\\.png");
+    for (const auto& entry : fs::directory_iterator(frames_dir)) {
+      if (entry.is_regular_file() &&
+          std::regex_match(entry.path().filename().string(), kFrameFile)) {
+        fs::remove(entry.path());
+      }
     }
   }
-
-  // The temporary frames folder (video only) is removed however this function ends.
-  struct RemoveOnExit {
-    fs::path path;
-    ~RemoveOnExit() {
-      std::error_code ec;
-      if (!path.empty()) fs::remove_all(path, ec);
-    }
-  } temporary{options.frames ? fs::path() : frames_dir};
 
   MotionRenderer renderer(problem, trajectory, options.width, options.height, options.view,
                            options.msaa_samples);
@@ -197,29 +193,22 @@ RenderReport RenderMotion(const std::string& dir, const Problem& problem,
   const MotionScene& scene = renderer.scene();
   const std::vector<double> times = FrameTimes(scene.t_begin(), scene.t_end(), options.fps);
 
-  // Drawing and labelling (this thread) overlap with the PNG encoding of the previous frame
-  // (a second thread).
-  Image images[2];
-  std::future<void> pending;
-  for (size_t k = 0; k < times.size(); ++k) {
-    Image& img = images[k % 2];
-    const auto t0 = Clock::now();
-    renderer.Draw(times[k], &img);
-    report.draw_s += Seconds(t0);
-    const auto t1 = Clock::now();
-    renderer.Label(times[k], &img, options.status_note);
-    if (pending.valid()) pending.get();
-    const std::string path = (frames_dir / FrameName(k)).string();
-    pending = std::async(std::launch::async, [&img, path] { WritePng(path, img, 1); });
-    report.png_s += Seconds(t1);
-    if (progress) progress(static_cast<int>(k + 1), static_cast<int>(times.size()));
-  }
-  if (pending.valid()) pending.get();
-  report.n_frames = static_cast<int>(times.size());
-  if (options.frames) report.written.push_back("frames/ (" + std::to_string(times.size()) + ")");
-
+  // The encoders run while the frames are drawn: they read raw RGB frames on their stdin.
+  const std::string tag = ".tmp." + std::to_string(getpid());
+  const std::string mp4_tmp = (out / ("motion" + tag + ".mp4")).string();
+  const std::string gif_tmp = (out / ("motion" + tag + ".gif")).string();
+  // Whatever happens, no temporary video file is left (declared before the encoders, so it
+  // runs after they have been closed and waited for).
+  struct RemoveOnExit {
+    std::vector<std::string> paths;
+    ~RemoveOnExit() {
+      std::error_code ec;
+      for (const auto& p : paths) fs::remove(p, ec);
+    }
+  } temporaries{{mp4_tmp, gif_tmp}};
+  std::unique_ptr<ProgramInput> mp4, gif;
+  bool mp4_fed = true, gif_fed = true;
   if (options.video) {
-    const auto t0 = Clock::now();
     if (FindProgram("ffmpeg").empty()) {
       // A video of an earlier rendering would no longer match the frames.
       std::error_code ec;
@@ -230,43 +219,75 @@ RenderReport RenderMotion(const std::string& dir, const Problem& problem,
           "motion.gif were not written" +
           std::string(options.frames ? "; the frames are in frames/" : ""));
     } else {
-      const std::string pattern = (frames_dir / "%06d.png").string();
       const std::string fps = FormatNumber(options.fps, "%.6g");
-      const std::string tag = ".tmp." + std::to_string(getpid());
-      const std::string mp4_tmp = (out / ("motion" + tag + ".mp4")).string();
-      const std::string gif_tmp = (out / ("motion" + tag + ".gif")).string();
+      const std::vector<std::string> input = {
+          "ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt",
+          "rgb24", "-s", std::to_string(options.width) + "x" + std::to_string(options.height),
+          "-framerate", fps, "-i", "-"};
+      std::vector<std::string> mp4_args = input;
+      mp4_args.insert(mp4_args.end(), {"-c:v", "libx264", "-preset", "superfast", "-crf", "20",
+                                       "-pix_fmt", "yuv420p", "-movflags", "+faststart",
+                                       "-f", "mp4", mp4_tmp});
       const double gif_fps = std::min(options.fps, options.gif_max_fps);
       const int gif_w = std::min(options.width, options.gif_max_width);
       const std::string filter = "fps=" + FormatNumber(gif_fps, "%.6g") + ",scale=" +
                                  std::to_string(gif_w) +
                                  ":-2:flags=lanczos,split[a][b];[a]palettegen=stats_mode=diff"
                                  "[p];[b][p]paletteuse=dither=bayer:bayer_scale=4";
-      // The two encodings are independent: run them at the same time.
-      std::future<std::string> gif = std::async(std::launch::async, [&] {
-        return Ffmpeg({"-framerate", fps, "-i", pattern, "-vf", filter, "-loop", "0", gif_tmp});
-      });
-      const std::string mp4_err =
-          Ffmpeg({"-framerate", fps, "-i", pattern, "-c:v", "libx264", "-preset", "superfast",
-                  "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart", mp4_tmp});
-      const std::string gif_err = gif.get();
-      std::error_code ec;
-      if (mp4_err.empty()) {
-        fs::rename(mp4_tmp, out / "motion.mp4");
-        report.written.push_back("motion.mp4");
-      } else {
-        fs::remove(mp4_tmp, ec);
-        report.warnings.push_back("motion.mp4 was not written: " + mp4_err);
-      }
-      if (gif_err.empty()) {
-        fs::rename(gif_tmp, out / "motion.gif");
-        report.written.push_back("motion.gif");
-      } else {
-        fs::remove(gif_tmp, ec);
-        report.warnings.push_back("motion.gif was not written: " + gif_err);
-      }
+      std::vector<std::string> gif_args = input;
+      gif_args.insert(gif_args.end(), {"-vf", filter, "-loop", "0", "-f", "gif", gif_tmp});
+      mp4 = std::make_unique<ProgramInput>(mp4_args);
+      gif = std::make_unique<ProgramInput>(gif_args);
     }
-    report.video_s = Seconds(t0);
   }
+
+  // Drawing and labelling (this thread) overlap with the PNG encoding of the previous frame
+  // and feeding it to the encoders (a second thread).
+  Image images[2];
+  std::future<void> pending;
+  for (size_t k = 0; k < times.size(); ++k) {
+    Image& img = images[k % 2];
+    const auto t0 = Clock::now();
+    renderer.Draw(times[k], &img);
+    report.draw_s += Seconds(t0);
+    const auto t1 = Clock::now();
+    renderer.Label(times[k], &img, options.status_note);
+    if (pending.valid()) pending.get();
+    const std::string path = options.frames ? (frames_dir / FrameName(k)).string() : "";
+    pending = std::async(std::launch::async, [&, path] {
+      if (!path.empty()) WritePng(path, img, 1);
+      if (mp4 && mp4_fed) mp4_fed = mp4->Write(img.rgb.data(), img.rgb.size());
+      if (gif && gif_fed) gif_fed = gif->Write(img.rgb.data(), img.rgb.size());
+    });
+    report.png_s += Seconds(t1);
+    if (progress) progress(static_cast<int>(k + 1), static_cast<int>(times.size()));
+  }
+  if (pending.valid()) pending.get();
+  report.n_frames = static_cast<int>(times.size());
+  if (options.frames) report.written.push_back("frames/ (" + std::to_string(times.size()) + ")");
+
+  const auto t_video = Clock::now();
+  auto finish = [&](std::unique_ptr<ProgramInput>& enc, const std::string& tmp,
+                    const char* name) {
+    if (!enc) return;
+    const ProgramResult r = enc->Finish();
+    std::error_code ec;
+    if (r.started && r.exit_code == 0) {
+      fs::rename(tmp, out / name);
+      report.written.push_back(name);
+      return;
+    }
+    fs::remove(tmp, ec);
+    std::string msg = r.output;
+    if (msg.size() > 600) msg = "..." + msg.substr(msg.size() - 600);
+    report.warnings.push_back(std::string(name) + " was not written: ffmpeg " +
+                              (r.started ? "exited with " + std::to_string(r.exit_code)
+                                         : "did not start") +
+                              (msg.empty() ? "" : ": " + msg));
+  };
+  finish(mp4, mp4_tmp, "motion.mp4");
+  finish(gif, gif_tmp, "motion.gif");
+  report.video_s = Seconds(t_video);
   return report;
 }
 

@@ -22,6 +22,9 @@ struct RenderOptions {
   /// Multisample anti-aliasing (1 = off). 4x costs ~2.5x the drawing time on llvmpipe, so it is
   /// off by default (the fps target of issue 4); `render --antialias` turns it on.
   int msaa_samples = 1;
+  /// Draw (and label) every frame but write nothing: the drawing benchmark. frames/video are
+  /// ignored.
+  bool draw_only = false;
   std::string status_note;   ///< shown on every frame if not empty (e.g. "NOT CONVERGED")
   int gif_max_width = 480;   ///< [px] the GIF is scaled down to at most this width
   double gif_max_fps = 15;   ///< [1/s] and to at most this frame rate
@@ -29,9 +32,9 @@ struct RenderOptions {
 
 struct RenderReport {
   int n_frames = 0;
-  double draw_s = 0;        ///< [s] wall time of the OpenGL drawing (incl. read-back)
-  double png_s = 0;         ///< [s] labels + PNG encoding and writing
-  double video_s = 0;       ///< [s] ffmpeg (mp4 + gif)
+  double draw_s = 0;   ///< [s] wall time of the OpenGL drawing (incl. read-back)
+  double png_s = 0;    ///< [s] labels + waiting for the PNG writer / encoders (not overlapped)
+  double video_s = 0;  ///< [s] from the last frame until both encoders have finished
   std::string renderer;     ///< GL_RENDERER, version, MSAA
   std::vector<std::string> written;   ///< files/folders written, relative to the directory
   std::vector<std::string> warnings;  ///< e.g. ffmpeg missing: the video was not written

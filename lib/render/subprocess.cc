@@ -2,13 +2,16 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 
 extern char** environ;
@@ -83,6 +86,102 @@ ProgramResult RunProgram(const std::vector<std::string>& argv) {
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+ProgramInput::ProgramInput(const std::vector<std::string>& argv) {
+  if (argv.empty()) {
+    error_ = "no program given";
+    return;
+  }
+  const std::string program = FindProgram(argv[0]);
+  if (program.empty()) {
+    error_ = "'" + argv[0] + "' not found in PATH";
+    return;
+  }
+  char name[] = "/tmp/towr_cli_child_XXXXXX";
+  const int out_fd = mkstemp(name);
+  if (out_fd < 0) {
+    error_ = std::string("cannot create a temporary file: ") + std::strerror(errno);
+    return;
+  }
+  output_file_ = name;
+  // A socket pair instead of a pipe: send(MSG_NOSIGNAL) reports a closed reader as an error
+  // instead of raising SIGPIPE in this process.
+  int sv[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
+    error_ = std::string("socketpair: ") + std::strerror(errno);
+    close(out_fd);
+    return;
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, sv[1], 0);
+  posix_spawn_file_actions_adddup2(&actions, out_fd, 1);
+  posix_spawn_file_actions_adddup2(&actions, out_fd, 2);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(sv[1]);
+  close(out_fd);
+  if (rc != 0) {
+    close(sv[0]);
+    error_ = "cannot run '" + program + "': " + std::strerror(rc);
+    return;
+  }
+  pid_ = pid;
+  input_fd_ = sv[0];
+}
+
+ProgramInput::~ProgramInput() {
+  if (started() && !finished_) Finish();
+  if (!output_file_.empty()) std::remove(output_file_.c_str());
+}
+
+bool ProgramInput::Write(const void* data, size_t size) {
+  if (input_fd_ < 0) return false;
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = send(input_fd_, p, size, MSG_NOSIGNAL);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      close(input_fd_);  // the program stopped reading: stop feeding it
+      input_fd_ = -1;
+      return false;
+    }
+    p += n;
+    size -= static_cast<size_t>(n);
+  }
+  return true;
+}
+
+ProgramResult ProgramInput::Finish() {
+  ProgramResult result;
+  if (!started()) {
+    result.output = error_;
+    return result;
+  }
+  if (finished_) {
+    result.output = "already finished";
+    return result;
+  }
+  finished_ = true;
+  if (input_fd_ >= 0) {
+    close(input_fd_);
+    input_fd_ = -1;
+  }
+  int status = 0;
+  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  result.started = true;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(output_file_, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  result.output = ss.str();
   return result;
 }
 

@@ -6,10 +6,11 @@ Usage: tests/bench/render_bench.py [--cli build/towr-cli] [--runs 3] [--dir RESU
 
 Without --dir, the problem (default gap_biped, a 4.4 s motion) is solved once into
 results/bench_render/ (with --no-render). Then `towr-cli render DIR --size --fps` runs --runs
-times (frames, motion.mp4, motion.gif and plots). The table gives, as medians over the runs:
-frames, the drawing alone (OpenGL draw + read-back, as towr-cli reports it) in frames/s, the
-PNG, video and whole-command wall times, and the CPU time of the command (all its threads and
-child processes: ffmpeg, gnuplot). The load average is printed: on a shared machine wall times
+times (frames, motion.mp4, motion.gif and plots), each after a `render --draw-only` run that
+measures the drawing alone. The table gives, as medians over the runs: frames, frames/s of the
+drawing alone and within the full render (where the encoders run at the same time), the
+whole-command wall time, and the CPU time of the command (all its threads and child
+processes: ffmpeg, gnuplot). The load average is printed: on a shared machine wall times
 are inflated by other processes. Never use these numbers in a unit test.
 """
 import argparse
@@ -23,7 +24,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LINE = re.compile(r"render:\s+(\d+) frames (\d+)x(\d+) at ([\d.]+) fps: draw ([\d.]+) s "
-                  r"\(([\d.]+) frames/s\), png ([\d.]+) s, video ([\d.]+) s")
+                  r"\(([\d.]+) frames/s\), write ([\d.]+) s, video ([\d.]+) s")
 
 
 def children_cpu():
@@ -50,35 +51,41 @@ def main():
         if not os.path.isfile(os.path.join(d, "trajectory.csv")):
             sys.exit("the solve wrote no trajectory.csv")
 
-    rows = []
-    for k in range(args.runs):
+    def render(extra):
         cpu0, t0 = children_cpu(), time.monotonic()
         p = subprocess.run([args.cli, "render", d, "--size", args.size, "--fps", args.fps] +
-                           args.extra, capture_output=True, text=True)
+                           extra + args.extra, capture_output=True, text=True)
         wall, cpu = time.monotonic() - t0, children_cpu() - cpu0
         m = LINE.search(p.stdout)
         if p.returncode != 0 or not m:
             sys.exit(f"render failed (exit {p.returncode}):\n{p.stdout}\n{p.stderr}")
         if p.stderr.strip():
             print(p.stderr.strip(), file=sys.stderr)
-        rows.append({"frames": int(m.group(1)), "draw_s": float(m.group(5)),
-                     "fps": float(m.group(6)), "png_s": float(m.group(7)),
-                     "video_s": float(m.group(8)), "wall_s": wall, "cpu_s": cpu})
-        print(f"run {k + 1}/{args.runs}: {wall:.2f} s", file=sys.stderr)
+        return {"frames": int(m.group(1)), "draw_s": float(m.group(5)),
+                "fps": float(m.group(6)), "write_s": float(m.group(7)),
+                "video_s": float(m.group(8)), "wall_s": wall, "cpu_s": cpu}
 
-    med = lambda key: statistics.median(r[key] for r in rows)
+    rows, draw_rows = [], []
+    for k in range(args.runs):
+        draw_rows.append(render(["--draw-only"]))  # the drawing alone, nothing else running
+        rows.append(render([]))                    # the whole render
+        print(f"run {k + 1}/{args.runs}: {rows[-1]['wall_s']:.2f} s", file=sys.stderr)
+
+    med = lambda rs, key: statistics.median(r[key] for r in rs)
     load = os.getloadavg()
     print(f"render benchmark: {d}, {args.size} at {args.fps} fps, {args.runs} runs (median); "
           f"load average {load[0]:.1f} {load[1]:.1f} {load[2]:.1f} on {os.cpu_count()} CPUs\n")
-    print("| frames | draw [frames/s] | draw [s] | png [s] | video [s] | whole render [s] | "
-          "CPU [s] |")
+    print("| frames | drawing alone [frames/s] | draw in full render [frames/s] | "
+          "write [s] | video tail [s] | whole render [s] | CPU [s] |")
     print("|---:|---:|---:|---:|---:|---:|---:|")
-    print(f"| {int(med('frames'))} | {med('fps'):.0f} | {med('draw_s'):.2f} | {med('png_s'):.2f} | "
-          f"{med('video_s'):.2f} | {med('wall_s'):.2f} | {med('cpu_s'):.2f} |")
-    print("\nrender: frames/NNNNNN.png + motion.mp4 + motion.gif + plots/*.png; draw = OpenGL "
-          "drawing and read-back only (towr-cli's own timer); CPU = user + system time of the "
-          "command and its children (ffmpeg, gnuplot).")
-
+    print(f"| {int(med(rows, 'frames'))} | {med(draw_rows, 'fps'):.0f} | {med(rows, 'fps'):.0f} | "
+          f"{med(rows, 'write_s'):.2f} | {med(rows, 'video_s'):.2f} | {med(rows, 'wall_s'):.2f} | "
+          f"{med(rows, 'cpu_s'):.2f} |")
+    print("\ndrawing alone: `render --draw-only` (OpenGL drawing + read-back, towr-cli's own timer, "
+          "labels excluded, nothing written). Full render: frames/NNNNNN.png + motion.mp4 + "
+          "motion.gif (ffmpeg fed while drawing) + plots/*.png (gnuplot, in parallel); write = "
+          "labels and waiting for the PNG writer/encoders; video tail = after the last frame "
+          "until the encoders finish; CPU = user + system time of the command and its children.")
 
 if __name__ == "__main__":
     main()
