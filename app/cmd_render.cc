@@ -58,8 +58,8 @@ Command AddRenderCommand(CLI::App& parent) {
   sub->add_flag("-q,--quiet", opt->quiet, "Print only warnings and errors");
   sub->footer(
       "Without --frames/--video/--plots: everything (frames and video as output.render.frames/\n"
-      "video in problem.yaml say, and the plots). With any of them: only those. --video alone\n"
-      "draws the frames into a temporary folder. Exit 0 done; 2 missing or bad files/options;\n"
+      "video in problem.yaml say, and the plots). With any of them: only those (--video alone\n"
+      "writes no PNG frames). Exit 0 done; 2 missing or bad files/options;\n"
       "3 rendering failed. Missing ffmpeg/gnuplot programs are warnings (exit 0).");
 
   return {sub, [opt] {

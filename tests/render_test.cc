@@ -374,6 +374,27 @@ TEST(Png, RoundTrip) {
   EXPECT_THROW(ReadPng((tmp.path() / "missing.png").string()), std::runtime_error);
 }
 
+TEST(ProgramInput, FeedsAProgramAndSurvivesOneThatStopsReading) {
+  ProgramInput cat({"wc", "-c"});
+  ASSERT_TRUE(cat.started());
+  const std::string data(100000, 'x');
+  EXPECT_TRUE(cat.Write(data.data(), data.size()));
+  const ProgramResult r = cat.Finish();
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(std::atoi(r.output.c_str()), 100000) << r.output;
+  // `true` exits without reading: writing must fail cleanly (no SIGPIPE kills this process).
+  ProgramInput quits({"true"});
+  ASSERT_TRUE(quits.started());
+  const std::string big(1 << 22, 'y');
+  bool ok = true;
+  for (int i = 0; i < 8 && ok; ++i) ok = quits.Write(big.data(), big.size());
+  EXPECT_FALSE(ok);
+  EXPECT_EQ(quits.Finish().exit_code, 0);
+  ProgramInput missing({"no-such-program-towr"});
+  EXPECT_FALSE(missing.started());
+  EXPECT_NE(missing.Finish().output.find("not found"), std::string::npos);
+}
+
 /// ffprobe's count of decoded video frames.
 int CountVideoFrames(const std::string& file) {
   const ProgramResult r =
@@ -542,6 +563,11 @@ TEST(RenderCli, ReRendersAResultDirectoryFromItsFiles) {
   EXPECT_FALSE(fs::exists(d / "frames" / "000006.png"));
   EXPECT_FALSE(fs::exists(d / "motion.mp4"));  // only what was asked for
   EXPECT_EQ(ReadPng((d / "frames" / "000000.png").string()).width, 160);
+
+  fs::remove_all(d / "frames");
+  EXPECT_EQ(RunCli("render '" + d.string() + "' --draw-only --size 160x90 -q", &err), 0) << err;
+  EXPECT_FALSE(fs::exists(d / "frames"));  // the benchmark mode writes nothing
+  EXPECT_FALSE(fs::exists(d / "plots"));
 
   EXPECT_EQ(RunCli("render '" + d.string() + "' --size 161x90", &err), 2);
   EXPECT_NE(err.find("even"), std::string::npos) << err;

@@ -44,9 +44,9 @@ struct RenderReport {
 std::vector<double> FrameTimes(double t_begin, double t_end, double fps);
 
 /// Renders `trajectory` of `problem` into `dir` (which must exist). Frames are written to
-/// dir/frames (old NNNNNN.png files there are removed first); if `options.frames` is false
-/// they are drawn into a temporary folder that is removed after the video is made. The video
-/// files are written atomically. Without the ffmpeg program the frames are still written, a
+/// dir/frames if `options.frames` (old NNNNNN.png files there are removed first). With
+/// `options.video`, two ffmpeg processes (mp4, gif) started before the first frame are fed the
+/// raw frames as they are drawn; the video files are written atomically. Without the ffmpeg program the frames are still written, a
 /// warning says so, and a motion.mp4/.gif of an earlier rendering is removed.
 /// `progress(done, total)` is called after every frame if given.
 /// Throws std::runtime_error (OSMesa, mesh, file system) or std::invalid_argument (options).
