@@ -307,7 +307,7 @@ TEST_F(FrameTest, MatchesTheGoldenImageWithinTolerance) {
   // at triangle edges: at most 1 % of the pixels may differ by more than 48 levels and the
   // mean difference must stay below 2 levels. Regenerate with TOWR_UPDATE_GOLDEN=1.
   const fs::path golden =
-      fs::path(TOWR_SOURCE_DIR) / "tests/golden/render/anymal_standing_160x90.png";
+      fs::path(TOWR_SOURCE_DIR) / "tests/data/render_golden_anymal_standing_160x90.png";
   const StandingCase c = Standing(0.0);
   MotionRenderer r(c.problem, c.traj, 160, 90);
   Image img;
