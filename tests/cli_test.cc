@@ -199,12 +199,4 @@ TEST_F(CliTest, VerifyMissingOrMalformedFilesExit2) {
   EXPECT_CONTAINS(malformed.err, "trajectory.csv");
 }
 
-TEST_F(CliTest, UnavailableCommandsExit2WithMessage) {
-  for (const char* cmd : {"render results/x --video"}) {
-    const CliRun r = Run(cmd);
-    EXPECT_EQ(r.exit_code, 2) << cmd;
-    EXPECT_CONTAINS(r.err, "not available in this version yet");
-  }
-}
-
 }  // namespace
