@@ -277,8 +277,8 @@ PlotScript MakePlotScript(const Problem& problem, const Trajectory& traj,
 
   // 5. Planned vs force-implied base linear acceleration (thesis Fig. 5.6), per axis.
   terminal(1000, 800, "base_acceleration");
-  s += "set multiplot layout 3,1 title 'Base acceleration: planned vs implied by the forces "
-       "(m^{-1} {/Symbol S} f - g); dots: dynamics constraint nodes: " + title_suffix + "'\n";
+  s += "set multiplot layout 3,1 title 'Base acceleration, planned vs m^{-1} {/Symbol S} f - g "
+       "(dots: dynamics nodes): " + title_suffix + "'\n";
   const char* axes[] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
     clear_objects();
