@@ -1,5 +1,7 @@
 #pragma once
 // One Plan function per formulation; Plan() (planner.cc) dispatches on problem.formulation.
+#include <functional>
+
 #include "planner/planner.h"
 
 namespace towr {
@@ -14,5 +16,18 @@ PlanResult PlanZmpFootholds(const Problem& problem, const ProgressCallback& prog
 
 /// Fills result.summary from result.solver, result.verify and result.problem.
 void FillSummary(PlanResult& result, int n_variables, int n_constraints);
+
+/// The solver options of the problem's `solver:` block.
+SolverOptions SolverOptionsFor(const Problem& problem);
+
+/// SolveNlp, with an unsupported option reported as bad input of the problem's `solver:` block.
+SolverResult SolveTask(Nlp& nlp, const SolverOptions& options, const ProgressCallback& progress,
+                       const Problem& problem);
+
+/// Completes a plan from result.solver.x: the trajectory at output.sample_dt, the independent
+/// check on a 1 ms grid (SPEC §10), sizes and the summary. `sample(x, dt)` samples the
+/// formulation's solution.
+void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
+                const std::function<Trajectory(const Eigen::VectorXd&, double)>& sample);
 
 }  // namespace towr

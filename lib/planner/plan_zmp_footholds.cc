@@ -11,8 +11,6 @@ namespace towr {
 
 namespace {
 
-constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC §10)
-
 [[noreturn]] void Reject(const Problem& p, const std::string& key, const std::string& what) {
   throw InputError(p.source_file, 0, 0, key, what);
 }
@@ -108,22 +106,9 @@ PlanResult PlanZmpFootholds(const Problem& input, const ProgressCallback& progre
   // The horizon is the phase planner's: T = T0 + n T_step (the task's duration is replaced).
   p.duration = formulation.model().plan.horizon;
 
-  SolverOptions opt;
-  opt.max_iter = p.solver.max_iter;
-  opt.max_cpu_time = p.solver.max_cpu_time;
-  opt.tol = p.solver.tol;
-  opt.hessian = p.solver.hessian;
-  opt.linear_solver = p.solver.linear_solver;
-  opt.print_level = p.solver.print_level;
-  try {
-    result.solver = SolveNlp(formulation.nlp(), opt, progress);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(p.source_file, 0, 0, "solver", e.what());
-  }
-  result.n_jacobian_nonzeros = formulation.nlp().n_jacobian_nonzeros();
-  result.trajectory = formulation.Sample(result.solver.x, p.output.sample_dt);
-  result.verify = Verify(p, *terrain, formulation.Sample(result.solver.x, kVerifyDt));
-  FillSummary(result, formulation.nlp().n_variables(), formulation.nlp().n_constraints());
+  result.solver = SolveTask(formulation.nlp(), SolverOptionsFor(p), progress, p);
+  FinishPlan(result, formulation.nlp(), *terrain,
+             [&](const Eigen::VectorXd& x, double dt) { return formulation.Sample(x, dt); });
   return result;
 }
 

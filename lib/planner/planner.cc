@@ -45,6 +45,35 @@ void FillSummary(PlanResult& result, int n_variables, int n_constraints) {
   }
 }
 
+SolverOptions SolverOptionsFor(const Problem& p) {
+  SolverOptions opt;
+  opt.max_iter = p.solver.max_iter;
+  opt.max_cpu_time = p.solver.max_cpu_time;
+  opt.tol = p.solver.tol;
+  opt.hessian = p.solver.hessian;
+  opt.linear_solver = p.solver.linear_solver;
+  opt.print_level = p.solver.print_level;
+  return opt;
+}
+
+SolverResult SolveTask(Nlp& nlp, const SolverOptions& options, const ProgressCallback& progress,
+                       const Problem& problem) {
+  try {
+    return SolveNlp(nlp, options, progress);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(problem.source_file, 0, 0, "solver", e.what());
+  }
+}
+
+void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
+                const std::function<Trajectory(const Eigen::VectorXd&, double)>& sample) {
+  const Problem& p = result.problem;
+  result.n_jacobian_nonzeros = nlp.n_jacobian_nonzeros();
+  result.trajectory = sample(result.solver.x, p.output.sample_dt);
+  result.verify = Verify(p, terrain, sample(result.solver.x, kVerifyDt));
+  FillSummary(result, nlp.n_variables(), nlp.n_constraints());
+}
+
 void CheckPlannable(const Problem& problem) {
   if (problem.formulation == Formulation::kZmpVertex) CheckZmpVertex(problem);
   if (problem.formulation == Formulation::kZmpFootholds) CheckZmpFootholds(problem);
@@ -74,20 +103,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   ResolveNominal(p, *terrain);
   const ContactSchedule schedule = ResolveSchedule(p);
 
-  SolverOptions opt;
-  opt.max_iter = p.solver.max_iter;
-  opt.max_cpu_time = p.solver.max_cpu_time;
-  opt.tol = p.solver.tol;
-  opt.hessian = p.solver.hessian;
-  opt.linear_solver = p.solver.linear_solver;
-  opt.print_level = p.solver.print_level;
-  auto solve = [&](Nlp& nlp) {
-    try {
-      return SolveNlp(nlp, opt, progress);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(p.source_file, 0, 0, "solver", e.what());
-    }
-  };
+  SolverOptions opt = SolverOptionsFor(p);
+  auto solve = [&](Nlp& nlp) { return SolveTask(nlp, opt, progress, p); };
 
   // Stage 1 without the swing-clearance rows: they make the feasible set of a swing over an
   // edge narrow and kinked, which traps Ipopt far from a motion. Stage 2 adds them and starts
@@ -126,12 +143,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     // Out of time with swings still in the ground: not a solution of the full problem.
     if (result.solver.max_violation > opt.constr_viol_tol) result.solver.converged = false;
   }
-  SrbdPhaseFormulation& formulation = full;
-  result.n_jacobian_nonzeros = formulation.nlp().n_jacobian_nonzeros();
-  result.trajectory = formulation.Sample(result.solver.x, p.output.sample_dt);
-  result.verify = Verify(p, *terrain, formulation.Sample(result.solver.x, kVerifyDt));
-
-  FillSummary(result, formulation.nlp().n_variables(), formulation.nlp().n_constraints());
+  FinishPlan(result, full.nlp(), *terrain,
+             [&](const Eigen::VectorXd& x, double dt) { return full.Sample(x, dt); });
   return result;
 }
 

@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""Reliability sweep (issue 6): ANYmal on each terrain, goals x in {1.5, 1.8, 2.1, 2.4} and
+y in {-0.2, 0, 0.2}, default settings otherwise.
+
+Usage: tests/bench/sweep.py [--cli build/towr-cli] [--jobs 2] [--out DIR] [--save FILE.md]
+                            [--terrains flat,block,...] [--x 1.5,1.8,...] [--y -0.2,0,0.2]
+Writes one problem file per (terrain, x, y) into DIR/problems/ (each includes the public
+problems/anymal_<terrain>.yaml task with its name and goal replaced), solves them with
+`towr-cli batch -j N` and prints a Markdown table: per terrain, how many goals converged and
+passed the independent check, and which did not. Takes minutes to an hour (a failing solve
+uses its whole solver.max_cpu_time); never use this in ctest.
+"""
+import argparse
+import csv
+import datetime
+import os
+import subprocess
+import sys
+
+import yaml  # Debian python3-yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TERRAIN_PROBLEMS = {"flat": "anymal_flat", "block": "anymal_block", "stairs": "anymal_stairs",
+                    "gap": "anymal_gap", "slope": "anymal_slope"}
+
+
+def floats(text):
+    return [float(v) for v in text.split(",") if v.strip()]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--cli", default=os.path.join(ROOT, "build", "towr-cli"))
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "sweep"))
+    ap.add_argument("--save", help="also write the table (with command, commit, date) to this file")
+    ap.add_argument("--terrains", default=",".join(TERRAIN_PROBLEMS))
+    ap.add_argument("--x", default="1.5,1.8,2.1,2.4")
+    ap.add_argument("--y", default="-0.2,0,0.2")
+    args = ap.parse_args()
+
+    terrains = [t for t in args.terrains.split(",") if t]
+    for t in terrains:
+        if t not in TERRAIN_PROBLEMS:
+            sys.exit(f"error: unknown terrain '{t}' (known: {', '.join(TERRAIN_PROBLEMS)})")
+    xs, ys = floats(args.x), floats(args.y)
+    problem_dir = os.path.join(args.out, "problems")
+    os.makedirs(problem_dir, exist_ok=True)
+    files = []
+    for t in terrains:
+        base = os.path.join(ROOT, "problems", TERRAIN_PROBLEMS[t] + ".yaml")
+        task = yaml.safe_load(open(base))
+        for x in xs:
+            for y in ys:
+                name = f"sweep_{t}_x{x:g}_y{y:g}".replace("-", "m").replace(".", "p")
+                task["name"] = name
+                task["goal"] = {"base": {"pos": [x, y, "nominal"]}}
+                path = os.path.join(problem_dir, name + ".yaml")
+                with open(path, "w") as f:
+                    yaml.safe_dump(task, f, default_flow_style=None, sort_keys=False)
+                files.append((t, x, y, name, path))
+
+    cmd = [args.cli, "batch", "-j", str(args.jobs), "-o", args.out, "-q"] + [f[4] for f in files]
+    subprocess.run(cmd, check=False)
+    rows = {}
+    with open(os.path.join(args.out, "summary.csv")) as f:
+        for r in csv.DictReader(f):
+            rows[r["name"]] = r
+
+    out = ["| terrain | goals | converged and verified | failed (x, y: status) |", "|---|---|---|---|"]
+    total_ok = 0
+    for t in terrains:
+        mine = [f for f in files if f[0] == t]
+        ok, failed = 0, []
+        for (_, x, y, name, _) in mine:
+            r = rows.get(name, {})
+            good = r.get("converged") == "true" and r.get("verify") == "pass"
+            if good:
+                ok += 1
+            else:
+                failed.append(f"({x:g}, {y:g}): {r.get('status', 'missing')}"
+                              + ("" if r.get("converged") != "true" else " verify fail"))
+        total_ok += ok
+        out.append(f"| {t} | {len(mine)} | {ok} | {'; '.join(failed) or '-'} |")
+    out.append(f"| all | {len(files)} | {total_ok} | |")
+    table = "\n".join(out)
+    print(table)
+    if args.save:
+        commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
+                                capture_output=True, text=True).stdout.strip()
+        with open(args.save, "w") as f:
+            f.write(f"# Reliability sweep, {datetime.date.today()}, commit {commit}\n\n")
+            f.write("`" + " ".join(sys.argv) + "`\n\n" + table + "\n")
+
+
+if __name__ == "__main__":
+    main()
