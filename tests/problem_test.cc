@@ -151,10 +151,10 @@ TEST(ProblemDefaults, VerifyLimitsAndSwingClearance) {
   EXPECT_EQ(p.verify.lin_residual_rms, 2.0);
   EXPECT_EQ(p.verify.ang_residual_rms, 3.0);
   EXPECT_EQ(p.verify.penetration, 0.02);
-  EXPECT_TRUE(std::isinf(p.verify.range_of_motion));
+  EXPECT_EQ(p.verify.range_of_motion, 0.05);
   EXPECT_EQ(p.swing_clearance.mode, SwingClearanceConfig::Mode::kOn);
   EXPECT_EQ(p.swing_clearance.height, 0.0);
-  EXPECT_EQ(p.swing_clearance.samples, 3);
+  EXPECT_EQ(p.swing_clearance.samples, 5);
   p = Load("robot: biped\nverify: {penetration: 0.01, range_of_motion: 0.05}\n"
            "swing_clearance: {enabled: auto, height: 0.02, samples: 5}\n");
   EXPECT_EQ(p.verify.penetration, 0.01);

@@ -62,7 +62,8 @@ TEST(SrbdJacobianCoverage, AllOptionalConstraintSetsAreChecked) {
   std::vector<std::string> names;
   for (const auto& c : setup.formulation->nlp().constraints()) names.push_back(c->name());
   for (const char* n : {"dynamics", "base_acceleration_continuity", "range_of_motion", "terrain",
-                        "swing_clearance", "swing_ends", "force", "swing", "phase_durations"})
+                        "swing_clearance", "swing_ends", "force", "swing", "phase_durations",
+                        "swing_range_of_motion"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 

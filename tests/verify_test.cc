@@ -157,7 +157,9 @@ Trajectory MakeRolling(const Problem& p, double roll_rate) {
 }
 
 TEST(Verify, ConstantRotationAboutPrincipalAxisPasses) {
-  const Problem p = MakeQuadrupedProblem();
+  Problem p = MakeQuadrupedProblem();
+  // The body rolls over fixed feet, out of their boxes: range of motion reported only here.
+  p.verify.range_of_motion = std::numeric_limits<double>::infinity();
   const Trajectory traj = MakeRolling(p, 0.5);
   // omega is the same at every sample although the Euler angles change.
   EXPECT_LT((traj.samples.front().base_ang_vel - traj.samples.back().base_ang_vel).norm(), 1e-12);
@@ -168,7 +170,7 @@ TEST(Verify, ConstantRotationAboutPrincipalAxisPasses) {
   EXPECT_LT(r.omega_inconsistency, 1e-9);
   EXPECT_LT(r.sim_pos_drift, 1e-9);
   EXPECT_LT(r.sim_rot_drift, 1e-9);
-  // The body rolls 0.5 rad over fixed feet: outside the range-of-motion box (reported only).
+  // The body rolls 0.5 rad over fixed feet: outside the range-of-motion box.
   EXPECT_GT(r.max_range_of_motion_violation, 0.0);
 }
 
@@ -392,7 +394,7 @@ TEST(Verify, AccelerationOffByOneIsDetected) {
   // The sinusoid with matching forces passes; the same plan with base_az 1 m/s^2 too high
   // everywhere (forces unchanged) keeps its SRBD residual RMS at 1 m/s^2, inside the 2 m/s^2
   // limit, but the accelerations no longer belong to the velocities.
-  const Problem p = MakeQuadrupedProblem();
+  Problem p = MakeQuadrupedProblem();
   Trajectory traj = MakeStanding(p, 2.0);
   const double amp = 0.03, w = 2 * M_PI;
   for (auto& s : traj.samples) {
@@ -411,9 +413,11 @@ TEST(Verify, AccelerationOffByOneIsDetected) {
   EXPECT_LT(r.lin_residual_rms, 2.0);
   EXPECT_NEAR(r.acceleration_inconsistency, 1.0, 0.05);
   EXPECT_TRUE(ReportHas(r, "base accelerations inconsistent with the velocities")) << AllFailures(r);
-  // Angular: the rolling body's world angular acceleration off by 1 rad/s^2.
+  // Angular: the rolling body's world angular acceleration off by 1 rad/s^2 (the roll takes
+  // the feet out of their boxes: range of motion not checked here).
+  p.verify.range_of_motion = std::numeric_limits<double>::infinity();
   Trajectory rolling = MakeRolling(p, 0.5);
-  EXPECT_TRUE(Verify(p, kFlat, rolling).passed);
+  EXPECT_TRUE(Verify(p, kFlat, rolling).passed) << AllFailures(Verify(p, kFlat, rolling));
   for (auto& s : rolling.samples) s.base_ang_acc.y() += 1.0;
   EXPECT_TRUE(ReportHas(Verify(p, kFlat, rolling), "base accelerations inconsistent"));
 }
@@ -434,18 +438,18 @@ TEST(Verify, AccelerationJumpBetweenPiecesIsNotAnInconsistency) {
   EXPECT_FALSE(ReportHas(r, "base accelerations inconsistent")) << AllFailures(r);
 }
 
-TEST(Verify, RangeOfMotionIsCheckedOnlyWithALimit) {
+TEST(Verify, RangeOfMotionHasALimitThatCanBeSwitchedOff) {
   Problem p = MakeQuadrupedProblem();
   Trajectory traj = MakeStanding(p);
-  for (auto& s : traj.samples) s.base_pos.z() += 0.5;  // feet far below their box
-  for (auto& s : traj.samples)
-    for (auto& f : s.feet) f.force.setZero();
   VerifyReport r = Verify(p, kFlat, traj);
-  EXPECT_GT(r.max_range_of_motion_violation, 0.3);
-  EXPECT_FALSE(ReportHas(r, "range-of-motion violation"));
-  p.verify.range_of_motion = 0.05;
+  EXPECT_FALSE(ReportHas(r, "range-of-motion violation")) << AllFailures(r);
+  for (auto& s : traj.samples) s.feet[1].pos.x() += 0.25;  // RF 25 cm forward: out of its box
   r = Verify(p, kFlat, traj);
+  EXPECT_NEAR(r.max_range_of_motion_violation, 0.25 - p.robot.feet[1].range_of_motion.x(), 1e-9);
   EXPECT_TRUE(ReportHas(r, "range-of-motion violation")) << AllFailures(r);
+  p.verify.range_of_motion = std::numeric_limits<double>::infinity();  // YAML null
+  r = Verify(p, kFlat, traj);
+  EXPECT_FALSE(ReportHas(r, "range-of-motion violation"));
 }
 
 TEST(Verify, UsesTheGivenLimits) {

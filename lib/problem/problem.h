@@ -92,9 +92,9 @@ struct VerifyLimits {
   /// [m/s^2, rad/s^2] sampled base accelerations vs the derivative of the sampled velocities,
   /// beyond the finite-difference error estimate.
   double acceleration_consistency = 0.05;
-  /// [m] largest range-of-motion excess between the constraint instants; infinity = reported
-  /// only (the default: the NLP enforces the box every dt_range_of_motion).
-  double range_of_motion = std::numeric_limits<double>::infinity();
+  /// [m] largest excess of a foot over its range-of-motion box anywhere (the NLP enforces the
+  /// box at instants; a little excess between them is normal); infinity = reported only.
+  double range_of_motion = 0.05;
 };
 
 /// Swing clearance between the foot nodes (srbd_phase): swinging feet stay `height` above the
@@ -105,7 +105,7 @@ struct SwingClearanceConfig {
   enum class Mode { kAuto, kOn, kOff };
   Mode mode = Mode::kOn;
   double height = 0.0;  ///< [m]
-  int samples = 3;      ///< [-] per swing piece
+  int samples = 5;      ///< [-] per swing piece
 };
 
 struct RenderConfig {

@@ -224,45 +224,44 @@ class BaseAccelerationContinuity : public ConstraintSet {
 };
 
 // ---------------------------------------------------------------------------------------
+/// Range of motion (5.1) of one foot at one time per instant: 3 rows.
+struct RomInstant {
+  double t;
+  int foot;
+};
+
 class RangeOfMotionConstraint : public ConstraintSet {
  public:
-  RangeOfMotionConstraint(const SrbdModel& m, std::vector<double> times)
-      : ConstraintSet("range_of_motion", 3 * m.num_feet() * static_cast<int>(times.size())),
-        m_(m), times_(times) {
-    for (double t : times_) {
-      pat_lin_.push_back(m_.base_lin.PossibleNodes(t));
-      pat_ang_.push_back(m_.base_ang.PossibleNodes(t));
-      std::vector<std::vector<int>> pm;
-      for (int i = 0; i < m_.num_feet(); ++i) pm.push_back(m_.motion[i].PossibleNodes(t));
-      pat_motion_.push_back(pm);
+  RangeOfMotionConstraint(const SrbdModel& m, std::string name, std::vector<RomInstant> instants)
+      : ConstraintSet(std::move(name), 3 * static_cast<int>(instants.size())),
+        m_(m), instants_(std::move(instants)) {
+    for (const RomInstant& in : instants_) {
+      pat_lin_.push_back(m_.base_lin.PossibleNodes(in.t));
+      pat_ang_.push_back(m_.base_ang.PossibleNodes(in.t));
+      pat_motion_.push_back(m_.motion[in.foot].PossibleNodes(in.t));
     }
   }
 
   void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
-    int row = 0;
-    for (size_t k = 0; k < times_.size(); ++k)
-      for (const auto& foot : m_.robot.feet) {
-        lo.segment<3>(row) = -foot.range_of_motion;
-        hi.segment<3>(row) = foot.range_of_motion;
-        row += 3;
-      }
+    for (size_t k = 0; k < instants_.size(); ++k) {
+      const FootModel& foot = m_.robot.feet[instants_[k].foot];
+      lo.segment<3>(3 * k) = -foot.range_of_motion;
+      hi.segment<3>(3 * k) = foot.range_of_motion;
+    }
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     auto lin = m_.base_lin.MakeEval(), ang = m_.base_ang.MakeEval();
     std::vector<PhaseSpline::Eval> mot;
     for (int i = 0; i < m_.num_feet(); ++i) mot.push_back(m_.motion[i].MakeEval());
-    int row = 0;
-    for (size_t k = 0; k < times_.size(); ++k) {
-      m_.base_lin.Evaluate(x, times_[k], lin);
-      m_.base_ang.Evaluate(x, times_[k], ang);
+    for (size_t k = 0; k < instants_.size(); ++k) {
+      const RomInstant& in = instants_[k];
+      m_.base_lin.Evaluate(x, in.t, lin);
+      m_.base_ang.Evaluate(x, in.t, ang);
       const EulerZyx eu(ang.value[0]);
-      for (int i = 0; i < m_.num_feet(); ++i) {
-        m_.motion[i].Evaluate(x, times_[k], mot[i]);
-        g.segment<3>(row) = eu.R.transpose() * (mot[i].value[0] - lin.value[0]) -
-                            m_.robot.feet[i].nominal_B;
-        row += 3;
-      }
+      m_.motion[in.foot].Evaluate(x, in.t, mot[in.foot]);
+      g.segment<3>(3 * k) = eu.R.transpose() * (mot[in.foot].value[0] - lin.value[0]) -
+                            m_.robot.feet[in.foot].nominal_B;
     }
   }
 
@@ -270,34 +269,32 @@ class RangeOfMotionConstraint : public ConstraintSet {
     auto lin = m_.base_lin.MakeEval(), ang = m_.base_ang.MakeEval();
     std::vector<PhaseSpline::Eval> mot;
     for (int i = 0; i < m_.num_feet(); ++i) mot.push_back(m_.motion[i].MakeEval());
-    int row = 0;
-    for (size_t k = 0; k < times_.size(); ++k) {
-      m_.base_lin.Evaluate(x, times_[k], lin);
-      m_.base_ang.Evaluate(x, times_[k], ang);
+    for (size_t k = 0; k < instants_.size(); ++k) {
+      const RomInstant& in = instants_[k];
+      m_.base_lin.Evaluate(x, in.t, lin);
+      m_.base_ang.Evaluate(x, in.t, ang);
       const EulerZyx eu(ang.value[0]);
-      for (int i = 0; i < m_.num_feet(); ++i) {
-        m_.motion[i].Evaluate(x, times_[k], mot[i]);
-        const Vec3 rel = mot[i].value[0] - lin.value[0];
-        Mat3 J_e;
-        for (int c = 0; c < 3; ++c) J_e.col(c) = eu.dR[c].transpose() * rel;
-        for (int d = 0; d < 3; ++d) {
-          const Vec3 w_p = eu.R.col(d);
-          const Vec3 w_r = -w_p;
-          const Vec3 w_e = J_e.row(d).transpose();
-          m_.base_lin.EmitRow(jac, row, lin, pat_lin_[k], &w_r, nullptr, nullptr);
-          m_.base_ang.EmitRow(jac, row, ang, pat_ang_[k], &w_e, nullptr, nullptr);
-          m_.motion[i].EmitRow(jac, row, mot[i], pat_motion_[k][i], &w_p, nullptr, nullptr);
-          ++row;
-        }
+      PhaseSpline::Eval& foot = mot[in.foot];
+      m_.motion[in.foot].Evaluate(x, in.t, foot);
+      const Vec3 rel = foot.value[0] - lin.value[0];
+      Mat3 J_e;
+      for (int c = 0; c < 3; ++c) J_e.col(c) = eu.dR[c].transpose() * rel;
+      for (int d = 0; d < 3; ++d) {
+        const int row = 3 * static_cast<int>(k) + d;
+        const Vec3 w_p = eu.R.col(d);
+        const Vec3 w_r = -w_p;
+        const Vec3 w_e = J_e.row(d).transpose();
+        m_.base_lin.EmitRow(jac, row, lin, pat_lin_[k], &w_r, nullptr, nullptr);
+        m_.base_ang.EmitRow(jac, row, ang, pat_ang_[k], &w_e, nullptr, nullptr);
+        m_.motion[in.foot].EmitRow(jac, row, foot, pat_motion_[k], &w_p, nullptr, nullptr);
       }
     }
   }
 
  private:
   const SrbdModel& m_;
-  std::vector<double> times_;
-  std::vector<std::vector<int>> pat_lin_, pat_ang_;
-  std::vector<std::vector<std::vector<int>>> pat_motion_;
+  std::vector<RomInstant> instants_;
+  std::vector<std::vector<int>> pat_lin_, pat_ang_, pat_motion_;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -737,7 +734,30 @@ std::unique_ptr<ConstraintSet> MakeBaseAccelerationContinuity(const SrbdModel& m
 }
 std::unique_ptr<ConstraintSet> MakeRangeOfMotionConstraint(const SrbdModel& m,
                                                            const std::vector<double>& times) {
-  return std::make_unique<RangeOfMotionConstraint>(m, times);
+  std::vector<RomInstant> instants;
+  for (double t : times)
+    for (int i = 0; i < m.num_feet(); ++i) instants.push_back({t, i});
+  return std::make_unique<RangeOfMotionConstraint>(m, "range_of_motion", std::move(instants));
+}
+
+std::unique_ptr<ConstraintSet> MakeSwingRangeOfMotionConstraint(const SrbdModel& m, int samples) {
+  std::vector<RomInstant> instants;
+  for (int i = 0; i < m.num_feet(); ++i) {
+    const PhaseSpline& spline = m.motion[i];
+    const auto& durations = m.schedule[i].durations;
+    double start = 0;
+    for (int k = 0; k < spline.num_phases(); ++k) {
+      const double d = durations[k];
+      if (!spline.phases()[k].constant) {
+        // Every piece at 1/(samples+1) .. samples/(samples+1), and the inner nodes.
+        const int n = spline.phases()[k].polys * (samples + 1);
+        for (int j = 1; j < n; ++j) instants.push_back({start + d * j / n, i});
+      }
+      start += d;
+    }
+  }
+  return std::make_unique<RangeOfMotionConstraint>(m, "swing_range_of_motion",
+                                                   std::move(instants));
 }
 std::unique_ptr<ConstraintSet> MakeTerrainConstraint(const SrbdModel& m) {
   return std::make_unique<TerrainConstraint>(m);

@@ -20,6 +20,11 @@ std::unique_ptr<ConstraintSet> MakeBaseAccelerationContinuity(const SrbdModel& m
 /// Range of motion (thesis 5.1): -b <= R^T (p_i - r) - p_nominal_i <= b [m] at `times`.
 std::unique_ptr<ConstraintSet> MakeRangeOfMotionConstraint(const SrbdModel& m,
                                                            const std::vector<double>& times);
+/// Range of motion of each swinging foot at `samples` evenly spaced times inside every swing
+/// piece and at the inner swing nodes, at the times of the initial schedule (exact with fixed
+/// timing; with optimized timing the samples stay where the swings were planned first). The
+/// uniform grid alone lets a swing loop far out of its box between two instants.
+std::unique_ptr<ConstraintSet> MakeSwingRangeOfMotionConstraint(const SrbdModel& m, int samples);
 
 /// Foot height on the terrain in stance (5.7): p_z - h(p_x, p_y) = 0 for every stance node,
 /// and >= 0 for every swing node [m].

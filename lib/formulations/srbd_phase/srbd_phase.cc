@@ -402,6 +402,8 @@ void SrbdPhaseFormulation::AddConstraints() {
   nlp_.AddConstraint(MakeDynamicsConstraint(m, Grid(m.horizon, disc.dt_dynamics)));
   if (m.base_lin.segments().size() > 1) nlp_.AddConstraint(MakeBaseAccelerationContinuity(m));
   nlp_.AddConstraint(MakeRangeOfMotionConstraint(m, Grid(m.horizon, disc.dt_range_of_motion)));
+  if (options_.swing_range_of_motion)
+    nlp_.AddConstraint(MakeSwingRangeOfMotionConstraint(m, problem_.swing_clearance.samples));
   nlp_.AddConstraint(MakeTerrainConstraint(m));
   if (options_.swing_clearance) {
     nlp_.AddConstraint(MakeSwingClearanceConstraint(m, problem_.swing_clearance.samples,

@@ -30,6 +30,9 @@ class SrbdPhaseFormulation {
     /// the planner for now: it lets anymal_block converge (199 iterations, 6 cm penetration
     /// left) but pushes anymal_slope's angular residual over the limit (3.68 rad/s^2).
     bool swing_ends = false;
+    /// Range of motion of swinging feet also at the swing_clearance sample times
+    /// (swing_range_of_motion): the 50 ms grid alone let swings loop out of their box.
+    bool swing_range_of_motion = true;
   };
 
   SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
