@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -70,6 +71,48 @@ StandingCase Standing(double lift, double t_end = 1.0, double dt = 0.01) {
     c.traj.phases.push_back(p);
   }
   return c;
+}
+
+/// Standing(lift) as a zmp_* result: CoP (and ZMP) columns at the centroid of the stance feet.
+StandingCase ZmpStanding(double lift, Formulation formulation, double t_end = 1.0) {
+  StandingCase c = Standing(lift, t_end);
+  c.problem.formulation = formulation;
+  for (auto& s : c.traj.samples) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int n = 0;
+    for (const auto& f : s.feet) {
+      if (f.contact) {
+        sum += f.pos.head<2>();
+        ++n;
+      }
+    }
+    s.has_cop = true;
+    s.cop = sum / n;
+    s.has_zmp = formulation == Formulation::kZmpFootholds;
+    s.zmp = s.cop;
+  }
+  return c;
+}
+
+/// Pixels of the support polygon's light teal (SceneColors::kSupportFill, shaded): green and
+/// blue alike and well above red.
+int CountSupportPixels(const Image& img) {
+  int n = 0;
+  for (size_t i = 0; i < img.rgb.size(); i += 3) {
+    const int r = img.rgb[i], g = img.rgb[i + 1], b = img.rgb[i + 2];
+    if (g > r + 40 && b > r + 40 && std::abs(g - b) < 25) ++n;
+  }
+  return n;
+}
+
+/// Pixels of the CoP marker's magenta (SceneColors::kCop).
+int CountCopPixels(const Image& img) {
+  int n = 0;
+  for (size_t i = 0; i < img.rgb.size(); i += 3) {
+    const int r = img.rgb[i], g = img.rgb[i + 1], b = img.rgb[i + 2];
+    if (r > 100 && b > 90 && g * 2 < r && g * 2 < b && std::abs(r - b) < 70) ++n;
+  }
+  return n;
 }
 
 /// Pixels that have the body's orange hue (shaded anywhere from dark to highlight).
@@ -361,6 +404,56 @@ TEST_F(FrameTest, LabelsAddTheTimeText) {
   EXPECT_GT(fraction, 0.005);
 }
 
+TEST_F(FrameTest, ZmpStateShowsTheSupportPolygonAndTheCop) {
+  // LF lifted: the support polygon is the triangle of the other three feet, CoP at its centroid.
+  const StandingCase zmp = ZmpStanding(0.1, Formulation::kZmpVertex);
+  const StandingCase srbd = Standing(0.1);
+  MotionRenderer rz(zmp.problem, zmp.traj, kW, kH), rs(srbd.problem, srbd.traj, kW, kH);
+  Image iz, is;
+  rz.Draw(0.5, &iz);
+  rs.Draw(0.5, &is);
+  if (std::getenv("TOWR_DUMP_FRAMES")) WritePng("/tmp/zmp_frame_test.png", iz);
+  EXPECT_GT(CountSupportPixels(iz), 150) << "no support polygon drawn";  // ~460 here
+  EXPECT_GT(CountCopPixels(iz), 5) << "no CoP marker drawn";
+  EXPECT_EQ(CountSupportPixels(is), 0) << "an srbd_phase frame has no support polygon";
+  EXPECT_EQ(CountCopPixels(is), 0);
+  // The polygon follows the stance feet: with all four feet down it covers more ground.
+  const StandingCase four = ZmpStanding(0.0, Formulation::kZmpVertex);
+  MotionRenderer r4(four.problem, four.traj, kW, kH);
+  Image i4;
+  r4.Draw(0.5, &i4);
+  EXPECT_GT(CountSupportPixels(i4), 1.2 * CountSupportPixels(iz));
+}
+
+TEST(SupportPolygon, HullOfTheStanceFeetWithTheirVertices) {
+  const StandingCase c = Standing(0.1);
+  const TrajectorySample& s = c.traj.samples[0];
+  const std::vector<Eigen::Vector2d> tri = SupportPolygon({Eigen::Vector2d::Zero()}, s);
+  ASSERT_EQ(tri.size(), 3u);  // LF swings
+  for (const auto& p : tri) {
+    EXPECT_GT((p - s.feet[0].pos.head<2>()).norm(), 1e-6) << "the swinging foot is in the hull";
+  }
+  // Square feet: 4 vertices per foot; the hull of the three stance feet (RF, LH, RH at three
+  // corners of a rectangle) has 5 corners (the sides along the rectangle are straight), each a
+  // foot position offset by a vertex.
+  const std::vector<Eigen::Vector2d> square = {{-0.05, -0.05}, {0.05, -0.05}, {0.05, 0.05},
+                                               {-0.05, 0.05}};
+  const std::vector<Eigen::Vector2d> hull = SupportPolygon(square, s);
+  EXPECT_EQ(hull.size(), 5u);
+  for (const auto& p : hull) {
+    bool on_a_corner = false;
+    for (size_t i = 1; i < 4; ++i) {
+      for (const auto& v : square) {
+        on_a_corner = on_a_corner || (p - s.feet[i].pos.head<2>() - v).norm() < 1e-12;
+      }
+    }
+    EXPECT_TRUE(on_a_corner) << p.transpose();
+  }
+  TrajectorySample flight = s;
+  for (auto& f : flight.feet) f.contact = false;
+  EXPECT_TRUE(SupportPolygon({Eigen::Vector2d::Zero()}, flight).empty());
+}
+
 TEST(Png, RoundTrip) {
   TempDir tmp;
   Image img(7, 5);
@@ -530,6 +623,88 @@ TEST(Plots, ScriptPlotsForceImpliedAcceleration) {
   while (cols >> x) v.push_back(x);
   ASSERT_GE(v.size(), 13u);
   EXPECT_NEAR(v[12], 0.0, 1e-5);  // column 13: implied a_z
+}
+
+TEST(Plots, TopDownIsWrittenForZmpResultsAndNotForSrbd) {
+  ASSERT_FALSE(FindProgram("gnuplot").empty()) << "gnuplot (gnuplot-nox) is a declared dependency";
+  for (const Formulation f : {Formulation::kZmpVertex, Formulation::kZmpFootholds}) {
+    SCOPED_TRACE(FormulationName(f));
+    TempDir tmp;
+    const StandingCase c = ZmpStanding(0.1, f);
+    const std::vector<std::string> names = PlotNames(c.problem);
+    EXPECT_NE(std::find(names.begin(), names.end(), "topdown.png"), names.end());
+    const PlotReport rep = WritePlots(tmp.path().string(), c.problem, c.traj);
+    EXPECT_TRUE(rep.warnings.empty()) << rep.warnings.front();
+    EXPECT_NE(std::find(rep.written.begin(), rep.written.end(), "plots/topdown.png"),
+              rep.written.end());
+    const Image img = ReadPng((tmp.path() / "plots" / "topdown.png").string());
+    EXPECT_EQ(img.width, 1000);
+    int ink = 0;
+    for (size_t i = 0; i < img.rgb.size(); i += 3) {
+      if (img.rgb[i] < 200 || img.rgb[i + 1] < 200 || img.rgb[i + 2] < 200) ++ink;
+    }
+    EXPECT_GT(ink, img.width * img.height / 100);
+  }
+  TempDir tmp;
+  const StandingCase srbd = Standing(0.1);
+  const std::vector<std::string> names = PlotNames(srbd.problem);
+  EXPECT_EQ(std::find(names.begin(), names.end(), "topdown.png"), names.end());
+  const PlotReport rep = WritePlots(tmp.path().string(), srbd.problem, srbd.traj);
+  EXPECT_EQ(rep.written.size(), PlotNames().size());
+  EXPECT_FALSE(fs::exists(tmp.path() / "plots" / "topdown.png"));
+}
+
+TEST(Plots, TopDownDataHoldsTheSupportPolygonCopAndFootholds) {
+  const StandingCase c = ZmpStanding(0.1, Formulation::kZmpFootholds);
+  const PlotScript ps = MakePlotScript(c.problem, c.traj, "d.dat", "out/", ".png");
+  EXPECT_NE(ps.script.find("out/topdown.png"), std::string::npos);
+  EXPECT_NE(ps.script.find("set size ratio -1"), std::string::npos) << "axes equal in scale";
+  // Data blocks (indices) are separated by two blank lines.
+  std::vector<std::string> blocks;
+  size_t start = 0;
+  for (size_t pos; (pos = ps.data.find("\n\n\n", start)) != std::string::npos;
+       start = pos + 3) {
+    blocks.push_back(ps.data.substr(start, pos + 1 - start));
+  }
+  ASSERT_GE(blocks.size(), 8u);  // samples, nodes, polygons, CoM, CoP, ZMP, 2 x footholds
+  auto rows = [](const std::string& block) {
+    std::vector<std::vector<double>> out;
+    std::istringstream in(block);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream cols(line);
+      std::vector<double> v;
+      std::string word;
+      while (cols >> word) v.push_back(std::strtod(word.c_str(), nullptr));
+      out.push_back(v);
+    }
+    return out;
+  };
+  // The one support polygon (the state never changes): the three stance feet, closed.
+  const auto poly = rows(blocks[2]);
+  ASSERT_EQ(poly.size(), 4u);
+  EXPECT_EQ(poly.front(), poly.back());
+  const auto& feet = c.traj.samples[0].feet;
+  for (size_t k = 0; k < 3; ++k) {
+    bool stance_foot = false;
+    for (size_t i = 1; i < 4; ++i) {
+      stance_foot = stance_foot || (Eigen::Vector2d(poly[k][0], poly[k][1]) -
+                                    feet[i].pos.head<2>()).norm() < 1e-6;
+    }
+    EXPECT_TRUE(stance_foot) << poly[k][0] << " " << poly[k][1];
+  }
+  // CoP every sample at the centroid; the initial footholds are the four feet.
+  const auto cop = rows(blocks[4]);
+  ASSERT_EQ(cop.size(), c.traj.samples.size());
+  EXPECT_NEAR(cop[0][0], c.traj.samples[0].cop.x(), 1e-6);
+  EXPECT_NEAR(cop[0][1], c.traj.samples[0].cop.y(), 1e-6);
+  EXPECT_EQ(rows(blocks[6]).size(), 4u);
+  // srbd_phase: no top view in the script.
+  const StandingCase srbd = Standing(0.1);
+  EXPECT_EQ(MakePlotScript(srbd.problem, srbd.traj, "d.dat", "out/", ".png")
+                .script.find("topdown"),
+            std::string::npos);
 }
 
 /// Runs the towr-cli binary; returns the exit code.

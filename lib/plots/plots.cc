@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 
 #include "output/writers.h"
+#include "render/scene.h"
 #include "render/subprocess.h"
 #include "terrain/terrain.h"
 
@@ -100,10 +102,244 @@ std::string Plain(const std::string& s) {
   return out;
 }
 
+/// "0xRRGGBB" of a "#rrggbb" colour (gnuplot's `lc rgb variable` reads it as a number).
+std::string HexNumber(const char* color) { return std::string("0x") + (color + 1); }
+
+constexpr const char* kAllInContact = "#8c8c8c";  // CoM path while no foot swings
+constexpr const char* kSupportArea = "#2a9d2a";   // zmp_vertex support areas
+
+bool HasTopDown(const Problem& problem) {
+  return problem.formulation == Formulation::kZmpVertex ||
+         problem.formulation == Formulation::kZmpFootholds;
+}
+
+/// The top-down plot (thesis Fig. 4.5 / 3.5): appends its data blocks to `data` (from index
+/// `first_index` on) and its commands to `s`.
+void AppendTopDown(const Problem& problem, const Trajectory& traj, int first_index,
+                   const std::string& D, const std::string& title_suffix,
+                   const std::string& out_file, std::string* data, std::string* s) {
+  const size_t n_feet = traj.foot_names.size();
+  const bool by_swing = problem.formulation == Formulation::kZmpFootholds;
+  char buf[96];
+  auto row = [&](double x, double y, const std::string& extra = "") {
+    std::snprintf(buf, sizeof(buf), "%.7g %.7g", x, y);
+    *data += buf + (extra.empty() ? "" : " " + extra) + "\n";
+  };
+  auto end_index = [&] { *data += "\n\n"; };
+  int index = first_index;
+  Eigen::Vector2d lo = traj.samples.front().base_pos.head<2>(), hi = lo;
+  auto extend = [&](const Eigen::Vector2d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  // The foot that swings (zmp_footholds swings one at a time; the first if several), -1: none.
+  auto swing_of = [&](const TrajectorySample& smp) {
+    for (size_t i = 0; i < smp.feet.size(); ++i) {
+      if (!smp.feet[i].contact) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  auto swing_color = [&](int foot) { return foot < 0 ? kAllInContact : FootColor(foot); };
+
+  // Support polygons: one per run of samples with the same feet in contact at the same places
+  // (a swinging foot moving does not change it). A closed outline per sub-block.
+  const int idx_poly = index++;
+  int n_polygons = 0;
+  {
+    std::vector<Eigen::Vector2d> last;
+    bool first = true;
+    for (const auto& smp : traj.samples) {
+      const std::vector<Eigen::Vector2d> poly = SupportPolygon(problem.robot.foot_vertices, smp);
+      bool same = !first && poly.size() == last.size();
+      for (size_t k = 0; same && k < poly.size(); ++k) same = (poly[k] - last[k]).norm() < 1e-4;
+      first = false;
+      if (same || poly.empty()) continue;
+      last = poly;
+      const std::string color =
+          HexNumber(by_swing ? swing_color(swing_of(smp)) : kSupportArea);
+      if (n_polygons++ > 0) *data += "\n";
+      for (size_t k = 0; k <= poly.size(); ++k) {
+        const Eigen::Vector2d& p = poly[k % poly.size()];
+        row(p.x(), p.y(), color);
+        extend(p);
+      }
+    }
+    if (n_polygons == 0) row(NAN, NAN, "0");
+    end_index();
+  }
+
+  // CoM path, one sub-block per run of the same swinging foot (joined at the switch).
+  const int idx_com = index++;
+  std::vector<bool> swings(n_feet, false);
+  bool all_in_contact = false;
+  {
+    int current = -2;
+    const TrajectorySample* prev = nullptr;
+    for (const auto& smp : traj.samples) {
+      const int sw = by_swing ? swing_of(smp) : -1;
+      if (sw != current) {
+        if (prev) {  // close the previous run at this sample, open the next at it too
+          row(smp.base_pos.x(), smp.base_pos.y(), HexNumber(swing_color(current)));
+          *data += "\n";
+        }
+        current = sw;
+        if (sw >= 0) swings[sw] = true; else all_in_contact = true;
+      }
+      row(smp.base_pos.x(), smp.base_pos.y(), HexNumber(swing_color(current)));
+      extend(smp.base_pos.head<2>());
+      prev = &smp;
+    }
+    end_index();
+  }
+
+  // CoP every sample; the ZMP (zmp_footholds) every 0.1 s.
+  const bool has_cop = traj.samples.front().has_cop;
+  const bool has_zmp = traj.samples.front().has_zmp;
+  const int idx_cop = index++;
+  for (const auto& smp : traj.samples) {
+    row(smp.cop.x(), smp.cop.y());
+    if (has_cop) extend(smp.cop);
+  }
+  end_index();
+  const int idx_zmp = index++;
+  {
+    double next = traj.samples.front().t;
+    for (const auto& smp : traj.samples) {
+      if (smp.t + 1e-9 < next) continue;
+      row(smp.zmp.x(), smp.zmp.y());
+      next += 0.1;
+    }
+  }
+  end_index();
+
+  // Footholds: the first stance of each foot is its initial foothold, the others are planned.
+  const int idx_initial = index++, idx_planned = idx_initial + 1;
+  std::string initial, planned;
+  std::vector<bool> seen(n_feet, false);
+  std::vector<Eigen::Vector2d> initial_xy(n_feet, Eigen::Vector2d::Zero());
+  for (const PhaseRecord& ph : traj.phases) {
+    if (!ph.contact || ph.foot < 0 || static_cast<size_t>(ph.foot) >= n_feet) continue;
+    std::snprintf(buf, sizeof(buf), "%.7g %.7g %s\n", ph.foothold.x(), ph.foothold.y(),
+                  HexNumber(FootColor(ph.foot)).c_str());
+    extend(ph.foothold.head<2>());
+    if (!seen[ph.foot]) {
+      seen[ph.foot] = true;
+      initial_xy[ph.foot] = ph.foothold.head<2>();
+      initial += buf;
+    } else {
+      planned += buf;
+    }
+  }
+  if (traj.phases.empty()) {  // no phases.csv: the feet at the start
+    for (size_t i = 0; i < n_feet; ++i) {
+      const Eigen::Vector2d p = traj.samples.front().feet[i].pos.head<2>();
+      std::snprintf(buf, sizeof(buf), "%.7g %.7g %s\n", p.x(), p.y(),
+                    HexNumber(FootColor(i)).c_str());
+      initial += buf;
+      seen[i] = true;
+      initial_xy[i] = p;
+      extend(p);
+    }
+  }
+  *data += (initial.empty() ? "NaN NaN 0\n" : initial) + "\n\n";
+  *data += (planned.empty() ? "NaN NaN 0\n" : planned) + "\n\n";
+
+  // Equal scales: ranges with a margin, the picture's height from their aspect.
+  const double pad = 0.08 * std::max({hi.x() - lo.x(), hi.y() - lo.y(), 0.2});
+  lo -= Eigen::Vector2d(pad, pad);
+  hi += Eigen::Vector2d(pad, pad);
+  const double aspect = (hi.y() - lo.y()) / (hi.x() - lo.x());
+  // About 880 px of plot width (left and right margins), title and x label ~110 px, the key
+  // under the plot ~28 px a row of three entries.
+  const int key_entries = 5 + (by_swing ? 2 + (all_in_contact ? 1 : 0) +
+                                              static_cast<int>(std::count(swings.begin(),
+                                                                          swings.end(), true))
+                                        : 0);
+  const int key_rows = (key_entries + 2) / 3;
+  const int height =
+      std::clamp(static_cast<int>(880 * aspect) + 120 + 28 * key_rows + 20, 420, 1400);
+
+  *s += "set terminal pngcairo size 1000," + std::to_string(height) +
+        " enhanced font 'DejaVu Sans,11' linewidth 1.4\n";
+  *s += "set output " + Quote(out_file) + "\n";
+  *s += "unset object\nunset label\nunset multiplot\n";
+  *s += "set title 'Top view: CoM, " + std::string(by_swing ? "ZMP" : "CoP") +
+        " and support polygons: " + title_suffix + "'\n";
+  *s += "set size ratio -1\nset grid xtics ytics mxtics mytics lc rgb '#d0d0d0' lw 0.8\n";
+  *s += "set xrange [" + Num(lo.x()) + ":" + Num(hi.x()) + "]\nset yrange [" + Num(lo.y()) +
+        ":" + Num(hi.y()) + "]\n";
+  *s += "set xtics auto\nset ytics auto\nset mxtics 2\nset mytics 2\n";
+  *s += "set xlabel 'x [m]'\nset ylabel 'y [m]'\n";
+  *s += "set key outside bottom center horizontal maxcols 3 box opaque spacing 1.3 width 2\n";
+  *s += "set lmargin 9\nset rmargin 3\n";
+  for (size_t i = 0; i < n_feet; ++i) {
+    if (!seen[i]) continue;
+    *s += "set label " + std::to_string(i + 1) + " " + Quote(Plain(traj.foot_names[i])) +
+          " at " + Num(initial_xy[i].x()) + "," + Num(initial_xy[i].y()) +
+          " offset 1.2,1.0 textcolor rgb '" + FootColor(i) + "' front\n";
+  }
+  auto idx = [&](int k) { return D + " index " + std::to_string(k); };
+  std::vector<std::string> clauses;
+  const std::string area_title = by_swing ? "support polygons (colour: swing foot)"
+                                          : "support areas";
+  clauses.push_back(idx(idx_poly) +
+                    " using 1:2:3 with filledcurves closed lc rgb variable "
+                    "fs transparent solid " + std::string(by_swing ? "0.10" : "0.06") + " noborder notitle");
+  clauses.push_back(idx(idx_poly) + " using 1:2:3 with lines lw 1 lc rgb variable notitle");
+  clauses.push_back("NaN with filledcurves lc rgb '" +
+                    std::string(by_swing ? kAllInContact : kSupportArea) +
+                    "' fs transparent solid 0.25 border lc rgb '" +
+                    (by_swing ? kAllInContact : kSupportArea) + "' t " + Quote(area_title));
+  if (has_cop) {
+    clauses.push_back(idx(idx_cop) +
+                      " using 1:2 with points pt 7 ps 0.35 lc rgb '#d62728' t 'CoP (every "
+                      "sample)'");
+  }
+  if (has_zmp) {
+    clauses.push_back(idx(idx_zmp) +
+                      " using 1:2 with points pt 6 ps 1.0 lw 1.2 lc rgb '#7f0000' t 'ZMP of the "
+                      "LIPM (every 0.1 s)'");
+  }
+  if (by_swing) {
+    clauses.push_back(idx(idx_com) + " using 1:2:3 with lines lw 3 lc rgb variable notitle");
+    if (all_in_contact) {
+      clauses.push_back(std::string("NaN with lines lw 3 lc rgb '") + kAllInContact +
+                        "' t 'CoM, all feet in contact'");
+    }
+    for (size_t i = 0; i < n_feet; ++i) {
+      if (swings[i]) {
+        clauses.push_back(std::string("NaN with lines lw 3 lc rgb '") + FootColor(i) + "' t " +
+                          Quote("CoM, " + Plain(traj.foot_names[i]) + " swings"));
+      }
+    }
+  } else {
+    clauses.push_back(idx(idx_com) + " using 1:2 with lines lw 2.5 lc rgb '#111111' t 'CoM'");
+  }
+  clauses.push_back(idx(idx_initial) +
+                    " using 1:2:3 with points pt 5 ps 1.6 lc rgb variable notitle");
+  clauses.push_back(idx(idx_planned) +
+                    " using 1:2:3 with points pt 6 ps 2.0 lw 2 lc rgb variable notitle");
+  clauses.push_back("NaN with points pt 5 ps 1.6 lc rgb '#444444' t 'initial footholds'");
+  clauses.push_back("NaN with points pt 6 ps 2.0 lw 2 lc rgb '#444444' t 'planned footholds'");
+  *s += "plot ";
+  for (size_t k = 0; k < clauses.size(); ++k) {
+    *s += (k ? ", \\\n     " : "") + clauses[k];
+  }
+  *s += "\n";
+  *s += "unset label\nset size noratio\nunset mxtics\nunset mytics\n"
+        "unset lmargin\nunset rmargin\n";
+}
+
 }  // namespace
 
 std::vector<std::string> PlotNames() {
   return {"gait.png", "base.png", "foot_heights.png", "forces.png", "base_acceleration.png"};
+}
+
+std::vector<std::string> PlotNames(const Problem& problem) {
+  std::vector<std::string> names = PlotNames();
+  if (HasTopDown(problem)) names.push_back("topdown.png");
+  return names;
 }
 
 PlotScript MakePlotScript(const Problem& problem, const Trajectory& traj,
@@ -291,6 +527,13 @@ PlotScript MakePlotScript(const Problem& problem, const Trajectory& traj,
          std::to_string(2 + k) + " w p pt 7 ps 0.6 lc rgb '#d62728' t 'nodes'\n";
   }
   s += "unset multiplot\n";
+
+  // 6. Top view (zmp_vertex, zmp_footholds): thesis Fig. 4.5 / 3.5.
+  if (HasTopDown(problem)) {
+    data += "\n\n";  // end of index 1
+    AppendTopDown(problem, traj, 2, D, title_suffix, out_prefix + "topdown" + out_suffix, &data,
+                  &s);
+  }
   s += "unset output\n";
   return {data, s};
 }
@@ -317,7 +560,7 @@ PlotReport WritePlots(const std::string& dir, const Problem& problem, const Traj
   fs::remove(data_file);
   fs::remove(script_file);
   std::string problems;
-  for (const std::string& name : PlotNames()) {
+  for (const std::string& name : PlotNames(problem)) {
     const fs::path tmp = plots / (name.substr(0, name.size() - 4) + ".png" + tag);
     std::error_code ec;
     const bool made = r.started && r.exit_code == 0 && fs::is_regular_file(tmp, ec) &&

@@ -24,7 +24,14 @@ struct PlotReport {
 ///                          m^-1 sum f - g per axis (thesis Fig. 5.6), dynamics nodes marked
 std::vector<std::string> PlotNames();
 
-/// Writes `dir`/plots/*.png (the folder is created). Each PNG is written under a temporary name
+/// The plots written for `problem`: PlotNames(), and for the formulations zmp_vertex and
+/// zmp_footholds also
+///   topdown.png            top view (thesis Fig. 4.5 / 3.5): CoM path (zmp_footholds: coloured
+///                          by the swinging foot), CoP points (and the ZMP), support polygons,
+///                          initial and planned footholds; equal scales in x and y
+std::vector<std::string> PlotNames(const Problem& problem);
+
+/// Writes `dir`/plots/*.png, the names of PlotNames(problem) (the folder is created). Each PNG is written under a temporary name
 /// and renamed. Without the gnuplot program (Debian package gnuplot-nox) nothing is written and
 /// a warning says so. Throws std::runtime_error on file-system errors.
 PlotReport WritePlots(const std::string& dir, const Problem& problem, const Trajectory& traj);

@@ -74,7 +74,7 @@ MotionRenderer::MotionRenderer(const Problem& problem, const Trajectory& traject
     : scene_(problem, trajectory), view_(view), gl_(new Gl(width, height, msaa_samples)) {
   const std::vector<const TriMesh*> meshes = scene_.Meshes();
   int* fields[] = {&handles_.terrain, &handles_.body,   &handles_.com_path, &handles_.footholds,
-                   &handles_.sphere,  &handles_.cylinder, &handles_.cone};
+                   &handles_.sphere,  &handles_.cylinder, &handles_.cone, &handles_.triangle};
   for (size_t i = 0; i < meshes.size(); ++i) *fields[i] = gl_->renderer.AddMesh(*meshes[i]);
 }
 
@@ -130,18 +130,26 @@ void MotionRenderer::Label(double t, Image* image, const std::string& status_not
                            {SceneColors::kForce, "contact force (weight = standing height)"},
                            {SceneColors::kFoothold, "foothold"},
                            {SceneColors::kComPath, "base (CoM) path"}};
-  int x = margin;
-  const int ly = H - margin;
-  for (const Entry& e : entries) {
-    uint8_t c[3];
-    Rgb8(e.color, c);
-    const int sw = small;
-    const uint8_t frame[3] = {40, 40, 40};
-    FillRect(img, x - 1, ly - sw - 1, x + sw + 1, ly + 1, frame);
-    FillRect(img, x, ly - sw, x + sw, ly, c);
-    x += sw + small / 2;
-    x += text.Draw(img, x, ly - small / 6, e.label, small, ink, true) + small;
-    if (x > img.width - 10 * small) break;
+  auto draw_row = [&](const Entry* begin, const Entry* end, int ly) {
+    int x = margin;
+    for (const Entry* e = begin; e != end; ++e) {
+      uint8_t c[3];
+      Rgb8(e->color, c);
+      const int sw = small;
+      const uint8_t frame[3] = {40, 40, 40};
+      FillRect(img, x - 1, ly - sw - 1, x + sw + 1, ly + 1, frame);
+      FillRect(img, x, ly - sw, x + sw, ly, c);
+      x += sw + small / 2;
+      x += text.Draw(img, x, ly - small / 6, e->label, small, ink, true) + small;
+      if (x > img.width - 10 * small) break;
+    }
+  };
+  draw_row(std::begin(entries), std::end(entries), H - margin);
+  // zmp_* results: a second row for the support polygon and the CoP (scene.cc draws them).
+  if (scene_.trajectory().samples.front().has_cop) {
+    const Entry zmp_entries[] = {{SceneColors::kSupportFill, "support polygon (stance feet)"},
+                                 {SceneColors::kCop, "CoP"}};
+    draw_row(std::begin(zmp_entries), std::end(zmp_entries), H - 2 * margin - small);
   }
 }
 

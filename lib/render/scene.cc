@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "formulations/zmp_footholds/support_polygon.h"
 #include "math/euler_zyx.h"
 #include "render/mesh_loader.h"
 #include "terrain/terrain.h"
@@ -18,12 +19,25 @@ constexpr float SceneColors::kForce[3];
 constexpr float SceneColors::kFoothold[3];
 constexpr float SceneColors::kComPath[3];
 constexpr float SceneColors::kTerrain[3];
+constexpr float SceneColors::kSupportFill[3];
+constexpr float SceneColors::kSupportOutline[3];
+constexpr float SceneColors::kCop[3];
 
 namespace {
 
 Eigen::Vector3f Color(const float c[3]) { return Eigen::Vector3f(c[0], c[1], c[2]); }
 
 constexpr double kPi = 3.14159265358979323846;
+
+/// The triangle (0,0,0), (1,0,0), (0,1,0) with normal +z: any triangle a, b, c is its image
+/// under the affine map with columns b - a, c - a, n and translation a.
+TriMesh MakeUnitTriangle() {
+  TriMesh m;
+  m.positions = {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0, 1, 0)};
+  m.normals.assign(3, Eigen::Vector3f::UnitZ());
+  m.indices = {0, 1, 2};
+  return m;
+}
 
 }  // namespace
 
@@ -82,6 +96,19 @@ TrajectorySample InterpolateSample(const Trajectory& traj, double t) {
   }
   out.cop = a.cop + w * (b.cop - a.cop);
   return out;
+}
+
+std::vector<Eigen::Vector2d> SupportPolygon(const std::vector<Eigen::Vector2d>& foot_vertices,
+                                            const TrajectorySample& s) {
+  std::vector<Eigen::Vector2d> points;
+  for (const FootSample& f : s.feet) {
+    if (!f.contact) continue;
+    if (foot_vertices.empty()) points.push_back(f.pos.head<2>());
+    for (const Eigen::Vector2d& v : foot_vertices) points.push_back(f.pos.head<2>() + v);
+  }
+  std::vector<Eigen::Vector2d> hull;
+  for (int i : ConvexHullCcw(points)) hull.push_back(points[i]);
+  return hull;
 }
 
 MotionScene::MotionScene(const Problem& problem, const Trajectory& trajectory)
@@ -153,13 +180,14 @@ MotionScene::MotionScene(const Problem& problem, const Trajectory& trajectory)
   sphere_ = MakeSphere(24, 12);
   cylinder_ = MakeCylinder(20);
   cone_ = MakeCone(20);
+  triangle_ = MakeUnitTriangle();
 }
 
 MotionScene::~MotionScene() = default;
 
 std::vector<const TriMesh*> MotionScene::Meshes() const {
   return {&terrain_mesh_, &body_mesh_, &com_path_mesh_, &footholds_mesh_,
-          &sphere_,       &cylinder_,  &cone_};
+          &sphere_,       &cylinder_,  &cone_,     &triangle_};
 }
 
 double MotionScene::t_begin() const { return trajectory_.samples.front().t; }
@@ -211,6 +239,51 @@ DrawList MotionScene::FrameAt(double t, CameraView view, const SceneMeshHandles&
                         false, 0.1f});
   list.items.push_back({h.com_path, Eigen::Affine3f::Identity(), Color(SceneColors::kComPath),
                         false, 0.3f});
+
+  // Support polygon and CoP (zmp_* results): on the ground, under the feet and the body.
+  if (s.has_cop) {
+    const std::vector<Eigen::Vector2d> poly = SupportPolygon(robot.foot_vertices, s);
+    const double lift = 0.004;  // [m] above the terrain: no depth fighting with it
+    auto ground = [&](const Eigen::Vector2d& p, double above) {
+      return Eigen::Vector3d(p.x(), p.y(), terrain_->Height(p.x(), p.y()) + above);
+    };
+    if (poly.size() >= 3) {  // a fan of triangles from the first vertex (convex polygon)
+      const Eigen::Vector3f a = ground(poly[0], lift).cast<float>();
+      for (size_t k = 1; k + 1 < poly.size(); ++k) {
+        const Eigen::Vector3f b = ground(poly[k], lift).cast<float>();
+        const Eigen::Vector3f c = ground(poly[k + 1], lift).cast<float>();
+        Eigen::Affine3f T = Eigen::Affine3f::Identity();
+        T.linear().col(0) = b - a;
+        T.linear().col(1) = c - a;
+        T.linear().col(2) = (b - a).cross(c - a).normalized();
+        T.translation() = a;
+        list.items.push_back({h.triangle, T, Color(SceneColors::kSupportFill), true, 0.0f});
+      }
+    }
+    if (poly.size() >= 2) {  // the outline (a line contact is only its segment)
+      const double r = 0.006 * scale_;
+      const size_t edges = poly.size() == 2 ? 1 : poly.size();
+      for (size_t k = 0; k < edges; ++k) {
+        list.items.push_back(
+            {h.cylinder,
+             SegmentTransform(ground(poly[k], lift).cast<float>(),
+                              ground(poly[(k + 1) % poly.size()], lift).cast<float>(),
+                              static_cast<float>(r)),
+             Color(SceneColors::kSupportOutline), false, 0.1f});
+      }
+    }
+    // CoP: a flat disc on the ground with a small sphere on it.
+    const double r_cop = 0.04 * scale_;
+    list.items.push_back({h.cylinder,
+                          SegmentTransform(ground(s.cop, 0.0).cast<float>(),
+                                           ground(s.cop, 2 * lift).cast<float>(),
+                                           static_cast<float>(r_cop)),
+                          Color(SceneColors::kCop), false, 0.2f});
+    Eigen::Affine3f T = Eigen::Affine3f::Identity();
+    T.translation() = ground(s.cop, 0.5 * r_cop).cast<float>();
+    T.linear() *= static_cast<float>(0.6 * r_cop);
+    list.items.push_back({h.sphere, T, Color(SceneColors::kCop), false, 0.4f});
+  }
 
   // Body.
   Eigen::Affine3f base = Eigen::Affine3f::Identity();

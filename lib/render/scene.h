@@ -32,6 +32,12 @@ struct SceneColors {
   static constexpr float kFoothold[3] = {0.95f, 0.80f, 0.10f};  ///< yellow
   static constexpr float kComPath[3] = {0.15f, 0.30f, 0.85f};   ///< blue
   static constexpr float kTerrain[3] = {0.80f, 0.79f, 0.74f};   ///< light stone
+  /// zmp_* results only: the support polygon (a fill half-way between teal and the terrain,
+  /// with the terrain's grid drawn on it, so it reads as translucent; a darker teal outline)
+  /// and the CoP marker.
+  static constexpr float kSupportFill[3] = {0.40f, 0.74f, 0.74f};     ///< light teal
+  static constexpr float kSupportOutline[3] = {0.05f, 0.45f, 0.50f};  ///< dark teal
+  static constexpr float kCop[3] = {0.80f, 0.10f, 0.75f};             ///< magenta
 };
 
 /// Where the knee is for a two-link leg from `hip` to `foot` with link lengths l1 (thigh) and
@@ -46,10 +52,17 @@ Eigen::Vector3d TwoLinkKnee(const Eigen::Vector3d& hip, const Eigen::Vector3d& f
 /// from the nearer sample). t is clamped to the trajectory's time range.
 TrajectorySample InterpolateSample(const Trajectory& traj, double t);
 
+/// The support polygon of a sample: the convex hull (counter-clockwise, world xy) of the
+/// vertices `foot_vertices` (foot frame, drawn unrotated: foot yaw is not in the output files)
+/// of every foot in contact. 1 point (one point foot), 2 (a line contact) or more; empty when
+/// no foot is in contact.
+std::vector<Eigen::Vector2d> SupportPolygon(const std::vector<Eigen::Vector2d>& foot_vertices,
+                                            const TrajectorySample& s);
+
 /// Mesh handles returned by the renderer for the scene's meshes (same order as Meshes()).
 struct SceneMeshHandles {
   int terrain = -1, body = -1, com_path = -1, footholds = -1, sphere = -1, cylinder = -1,
-      cone = -1;
+      cone = -1, triangle = -1;
 };
 
 class MotionScene {
@@ -65,6 +78,8 @@ class MotionScene {
 
   /// Everything drawn at time t from `view`; the camera follows the base smoothly (a centred
   /// moving average of the base position over +-0.5 s, so it neither lags nor jitters).
+  /// For a result with CoP columns (zmp_vertex, zmp_footholds) also the support polygon of the
+  /// feet in contact (SupportPolygon, on the ground) and the CoP as a small marker.
   DrawList FrameAt(double t, CameraView view, const SceneMeshHandles& h) const;
 
   double t_begin() const;
@@ -78,7 +93,8 @@ class MotionScene {
   Problem problem_;
   Trajectory trajectory_;
   std::unique_ptr<Terrain> terrain_;
-  TriMesh terrain_mesh_, body_mesh_, com_path_mesh_, footholds_mesh_, sphere_, cylinder_, cone_;
+  TriMesh terrain_mesh_, body_mesh_, com_path_mesh_, footholds_mesh_, sphere_, cylinder_, cone_,
+      triangle_;
   double scale_ = 1.0;  ///< [m] robot size: sets radii, arrow lengths, camera distance
 };
 
