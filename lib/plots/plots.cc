@@ -106,7 +106,10 @@ std::string Plain(const std::string& s) {
 std::string HexNumber(const char* color) { return std::string("0x") + (color + 1); }
 
 constexpr const char* kAllInContact = "#8c8c8c";  // CoM path while no foot swings
-constexpr const char* kSupportArea = "#2a9d2a";   // zmp_vertex support areas
+/// Colours of swing sets of more than one foot (trot, pace, bound: a pair swings), after the
+/// feet's own colours.
+const char* kSetColors[] = {"#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#393b79",
+                            "#637939", "#843c39"};
 
 bool HasTopDown(const Problem& problem) {
   return problem.formulation == Formulation::kZmpVertex ||
@@ -119,7 +122,6 @@ void AppendTopDown(const Problem& problem, const Trajectory& traj, int first_ind
                    const std::string& D, const std::string& title_suffix,
                    const std::string& out_file, std::string* data, std::string* s) {
   const size_t n_feet = traj.foot_names.size();
-  const bool by_swing = problem.formulation == Formulation::kZmpFootholds;
   char buf[96];
   auto row = [&](double x, double y, const std::string& extra = "") {
     std::snprintf(buf, sizeof(buf), "%.7g %.7g", x, y);
@@ -132,14 +134,32 @@ void AppendTopDown(const Problem& problem, const Trajectory& traj, int first_ind
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   };
-  // The foot that swings (zmp_footholds swings one at a time; the first if several), -1: none.
-  auto swing_of = [&](const TrajectorySample& smp) {
-    for (size_t i = 0; i < smp.feet.size(); ++i) {
-      if (!smp.feet[i].contact) return static_cast<int>(i);
-    }
-    return -1;
+  // The feet that swing, as in thesis Fig. 3.5 / 4.5: "" (all in contact), "LF", "LF+RH".
+  // One foot: its colour; several: a colour per set, in the order they first appear.
+  struct SwingSet {
+    std::string name;
+    std::string color;
   };
-  auto swing_color = [&](int foot) { return foot < 0 ? kAllInContact : FootColor(foot); };
+  std::vector<SwingSet> sets;  // in the order of appearance
+  auto swing_of = [&](const TrajectorySample& smp) {
+    std::string name, color = kAllInContact;
+    int n = 0, foot = -1;
+    for (size_t i = 0; i < smp.feet.size(); ++i) {
+      if (smp.feet[i].contact) continue;
+      name += (n++ ? "+" : "") + traj.foot_names[i];
+      foot = static_cast<int>(i);
+    }
+    size_t k = 0, n_multi = 0;
+    for (; k < sets.size() && sets[k].name != name; ++k) {
+      if (sets[k].name.find('+') != std::string::npos) ++n_multi;
+    }
+    if (k == sets.size()) {
+      if (n == 1) color = FootColor(foot);
+      if (n > 1) color = kSetColors[n_multi % 8];
+      sets.push_back({name, color});
+    }
+    return k;
+  };
 
   // Support polygons: one per run of samples with the same feet in contact at the same places
   // (a swinging foot moving does not change it). A closed outline per sub-block.
@@ -155,8 +175,7 @@ void AppendTopDown(const Problem& problem, const Trajectory& traj, int first_ind
       first = false;
       if (same || poly.empty()) continue;
       last = poly;
-      const std::string color =
-          HexNumber(by_swing ? swing_color(swing_of(smp)) : kSupportArea);
+      const std::string color = HexNumber(sets[swing_of(smp)].color.c_str());
       if (n_polygons++ > 0) *data += "\n";
       for (size_t k = 0; k <= poly.size(); ++k) {
         const Eigen::Vector2d& p = poly[k % poly.size()];
@@ -168,24 +187,21 @@ void AppendTopDown(const Problem& problem, const Trajectory& traj, int first_ind
     end_index();
   }
 
-  // CoM path, one sub-block per run of the same swinging foot (joined at the switch).
+  // CoM path, one sub-block per run of the same swinging feet (joined at the switch).
   const int idx_com = index++;
-  std::vector<bool> swings(n_feet, false);
-  bool all_in_contact = false;
   {
-    int current = -2;
+    size_t current = static_cast<size_t>(-1);
     const TrajectorySample* prev = nullptr;
     for (const auto& smp : traj.samples) {
-      const int sw = by_swing ? swing_of(smp) : -1;
+      const size_t sw = swing_of(smp);
       if (sw != current) {
         if (prev) {  // close the previous run at this sample, open the next at it too
-          row(smp.base_pos.x(), smp.base_pos.y(), HexNumber(swing_color(current)));
+          row(smp.base_pos.x(), smp.base_pos.y(), HexNumber(sets[current].color.c_str()));
           *data += "\n";
         }
         current = sw;
-        if (sw >= 0) swings[sw] = true; else all_in_contact = true;
       }
-      row(smp.base_pos.x(), smp.base_pos.y(), HexNumber(swing_color(current)));
+      row(smp.base_pos.x(), smp.base_pos.y(), HexNumber(sets[current].color.c_str()));
       extend(smp.base_pos.head<2>());
       prev = &smp;
     }
@@ -251,10 +267,7 @@ void AppendTopDown(const Problem& problem, const Trajectory& traj, int first_ind
   const double aspect = (hi.y() - lo.y()) / (hi.x() - lo.x());
   // About 880 px of plot width (left and right margins), title and x label ~110 px, the key
   // under the plot ~28 px a row of three entries.
-  const int key_entries = 5 + (by_swing ? 2 + (all_in_contact ? 1 : 0) +
-                                              static_cast<int>(std::count(swings.begin(),
-                                                                          swings.end(), true))
-                                        : 0);
+  const int key_entries = 5 + (has_zmp ? 1 : 0) + static_cast<int>(sets.size());
   const int key_rows = (key_entries + 2) / 3;
   const int height =
       std::clamp(static_cast<int>(880 * aspect) + 120 + 28 * key_rows + 20, 420, 1400);
@@ -263,7 +276,7 @@ void AppendTopDown(const Problem& problem, const Trajectory& traj, int first_ind
         " enhanced font 'DejaVu Sans,11' linewidth 1.4\n";
   *s += "set output " + Quote(out_file) + "\n";
   *s += "unset object\nunset label\nunset multiplot\n";
-  *s += "set title 'Top view: CoM, " + std::string(by_swing ? "ZMP" : "CoP") +
+  *s += "set title 'Top view: CoM, " + std::string(has_zmp ? "ZMP" : "CoP") +
         " and support polygons: " + title_suffix + "'\n";
   *s += "set size ratio -1\nset grid xtics ytics mxtics mytics lc rgb '#d0d0d0' lw 0.8\n";
   *s += "set xrange [" + Num(lo.x()) + ":" + Num(hi.x()) + "]\nset yrange [" + Num(lo.y()) +
@@ -280,16 +293,15 @@ void AppendTopDown(const Problem& problem, const Trajectory& traj, int first_ind
   }
   auto idx = [&](int k) { return D + " index " + std::to_string(k); };
   std::vector<std::string> clauses;
-  const std::string area_title = by_swing ? "support polygons (colour: swing foot)"
-                                          : "support areas";
+  // Many overlapping areas (long walks) get a lighter fill.
+  const std::string fill = n_polygons > 16 ? "0.06" : "0.10";
   clauses.push_back(idx(idx_poly) +
-                    " using 1:2:3 with filledcurves closed lc rgb variable "
-                    "fs transparent solid " + std::string(by_swing ? "0.10" : "0.06") + " noborder notitle");
+                    " using 1:2:3 with filledcurves closed lc rgb variable fs transparent solid " +
+                    fill + " noborder notitle");
   clauses.push_back(idx(idx_poly) + " using 1:2:3 with lines lw 1 lc rgb variable notitle");
-  clauses.push_back("NaN with filledcurves lc rgb '" +
-                    std::string(by_swing ? kAllInContact : kSupportArea) +
-                    "' fs transparent solid 0.25 border lc rgb '" +
-                    (by_swing ? kAllInContact : kSupportArea) + "' t " + Quote(area_title));
+  clauses.push_back(std::string("NaN with filledcurves lc rgb '") + kAllInContact +
+                    "' fs transparent solid 0.25 border lc rgb '" + kAllInContact +
+                    "' t 'support polygons (colour: swinging feet)'");
   if (has_cop) {
     clauses.push_back(idx(idx_cop) +
                       " using 1:2 with points pt 7 ps 0.35 lc rgb '#d62728' t 'CoP (every "
@@ -300,20 +312,15 @@ void AppendTopDown(const Problem& problem, const Trajectory& traj, int first_ind
                       " using 1:2 with points pt 6 ps 1.0 lw 1.2 lc rgb '#7f0000' t 'ZMP of the "
                       "LIPM (every 0.1 s)'");
   }
-  if (by_swing) {
-    clauses.push_back(idx(idx_com) + " using 1:2:3 with lines lw 3 lc rgb variable notitle");
-    if (all_in_contact) {
-      clauses.push_back(std::string("NaN with lines lw 3 lc rgb '") + kAllInContact +
-                        "' t 'CoM, all feet in contact'");
-    }
-    for (size_t i = 0; i < n_feet; ++i) {
-      if (swings[i]) {
-        clauses.push_back(std::string("NaN with lines lw 3 lc rgb '") + FootColor(i) + "' t " +
-                          Quote("CoM, " + Plain(traj.foot_names[i]) + " swings"));
-      }
-    }
-  } else {
-    clauses.push_back(idx(idx_com) + " using 1:2 with lines lw 2.5 lc rgb '#111111' t 'CoM'");
+  clauses.push_back(idx(idx_com) + " using 1:2:3 with lines lw 3 lc rgb variable notitle");
+  for (const SwingSet& set : sets) {
+    const std::string what =
+        set.name.empty() ? "all feet in contact"
+                         : Plain(set.name) + (set.name.find('+') == std::string::npos
+                                                  ? " swings"
+                                                  : " swing");
+    clauses.push_back("NaN with lines lw 3 lc rgb '" + set.color + "' t " +
+                      Quote("CoM, " + what));
   }
   clauses.push_back(idx(idx_initial) +
                     " using 1:2:3 with points pt 5 ps 1.6 lc rgb variable notitle");
