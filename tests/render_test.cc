@@ -754,5 +754,27 @@ TEST(RenderCli, ReRendersAResultDirectoryFromItsFiles) {
   EXPECT_NE(err.find("trajectory.csv"), std::string::npos) << err;
 }
 
+TEST(RenderCli, ZmpResultGetsTheTopViewAndPolygonFramesFromItsFiles) {
+  // footholds_stance (zmp_footholds, no step: the body shifts over four feet) solves in
+  // milliseconds; `render DIR` reads the formulation from problem.yaml and the CoP from
+  // trajectory.csv.
+  TempDir tmp;
+  const fs::path d = tmp.path() / "out";
+  std::string err;
+  ASSERT_EQ(RunCli("solve '" + std::string(TOWR_SOURCE_DIR) +
+                       "/problems/footholds_stance.yaml' -o '" + d.string() +
+                       "' --no-render -q",
+                   &err),
+            0)
+      << err;
+  EXPECT_EQ(RunCli("render '" + d.string() + "' --plots --frames --fps 2 --size 320x180 -q",
+                   &err),
+            0)
+      << err;
+  EXPECT_TRUE(fs::is_regular_file(d / "plots" / "topdown.png"));
+  const Image frame = ReadPng((d / "frames" / "000001.png").string());
+  EXPECT_GT(CountSupportPixels(frame), 150);
+}
+
 }  // namespace
 }  // namespace towr
