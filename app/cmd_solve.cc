@@ -1,6 +1,7 @@
 // towr-cli solve PROBLEM.yaml [-o DIR] [--set key.path=value ...] [--render|--no-render] [-q|-v]
 // Loads the task, plans, writes the result directory (SPEC §8) and reports. Exit 0 only if the
 // solver converged and the plan passed the independent physics check.
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -75,6 +76,33 @@ void PrintReport(std::ostream& out, const PlanResult& r, const fs::path& dir, bo
   out << "render:      not available in this version\n";
 }
 
+extern "C" void OnStopSignal(int) { RequestSolverStop(); }
+
+/// While alive, SIGINT and SIGTERM ask the solver to stop at its next iteration (the run then
+/// writes its last iterate as status "interrupted"); a second signal acts as usual (SA_RESETHAND).
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    ClearSolverStop();
+    struct sigaction action = {};
+    action.sa_handler = OnStopSignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopOnSignal() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+ private:
+  struct sigaction old_int_ = {};
+  struct sigaction old_term_ = {};
+};
+
 }  // namespace
 
 Command AddSolveCommand(CLI::App& parent) {
@@ -113,8 +141,10 @@ Command AddSolveCommand(CLI::App& parent) {
                               : opt->verbose ? ProgressPrinter::Mode::kVerbose
                                              : ProgressPrinter::Mode::kCompact;
             ProgressPrinter progress(mode, stderr);
-            const PlanResult result =
-                Plan(problem, [&progress](const IterationInfo& info) { progress(info); });
+            const PlanResult result = [&] {
+              const StopOnSignal stop_on_signal;
+              return Plan(problem, [&progress](const IterationInfo& info) { progress(info); });
+            }();
             progress.Finish();
 
             try {

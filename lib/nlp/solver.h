@@ -46,6 +46,16 @@ using ProgressCallback = std::function<void(const IterationInfo&)>;
 /// Throws std::invalid_argument for unsupported options.
 SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCallback& progress);
 
+/// Asks the running SolveNlp (and any later one, until ClearSolverStop) to stop at its next
+/// iteration; it then returns the current iterate with status kStatusInterrupted. Only sets a
+/// flag, so it may be called from a signal handler (async-signal-safe).
+void RequestSolverStop();
+bool SolverStopRequested();
+void ClearSolverStop();
+
+/// SolverResult::status of a solve stopped by RequestSolverStop (SIGINT/SIGTERM in the CLI).
+constexpr const char* kStatusInterrupted = "interrupted";
+
 /// "3.11.9" or similar.
 std::string SolverVersion();
 

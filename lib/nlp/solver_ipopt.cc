@@ -8,6 +8,7 @@
 #include <IpoptConfig.h>
 
 #include <chrono>
+#include <csignal>
 #include <ctime>
 #include <cmath>
 #include <stdexcept>
@@ -20,6 +21,16 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 using Clock = std::chrono::steady_clock;
+
+/// Set by RequestSolverStop (possibly from a signal handler), read at every iteration.
+volatile std::sig_atomic_t g_stop_requested = 0;
+
+bool AllFinite(const Number* v, Index n) {
+  for (Index i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -84,7 +95,7 @@ class IpoptAdapter : public Ipopt::TNLP {
     Eigen::Map<Eigen::VectorXd> grad(grad_f, n);
     nlp_.ObjectiveGradient(x_, grad);
     eval_s_ += Seconds(t0, Clock::now());
-    return true;
+    return AllFinite(grad_f, n);  // a NaN/Inf is reported to Ipopt, not used
   }
 
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
@@ -115,7 +126,7 @@ class IpoptAdapter : public Ipopt::TNLP {
       nlp_.JacobianValues(x_, values);
     }
     eval_s_ += Seconds(t0, Clock::now());
-    return true;
+    return values == nullptr || AllFinite(values, nele_jac);
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number inf_pr,
@@ -130,7 +141,7 @@ class IpoptAdapter : public Ipopt::TNLP {
       info.elapsed_s = Seconds(start_, Clock::now());
       progress_(info);
     }
-    return true;
+    return g_stop_requested == 0;  // false: Ipopt stops with User_Requested_Stop
   }
 
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
@@ -210,7 +221,9 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   const auto t1 = Clock::now();
 
   SolverResult r;
-  r.status = StatusName(status);
+  r.status = status == Ipopt::User_Requested_Stop && SolverStopRequested()
+                 ? std::string(kStatusInterrupted)
+                 : StatusName(status);
   r.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   r.iterations = adapter->iterations_;
   r.objective = adapter->final_obj_;
@@ -221,6 +234,10 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   r.max_violation = nlp.MaxViolation(r.x);
   return r;
 }
+
+void RequestSolverStop() { g_stop_requested = 1; }
+bool SolverStopRequested() { return g_stop_requested != 0; }
+void ClearSolverStop() { g_stop_requested = 0; }
 
 std::string SolverVersion() {
 #ifdef IPOPT_VERSION

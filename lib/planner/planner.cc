@@ -11,7 +11,22 @@ namespace towr {
 
 namespace {
 constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC §10)
+
+/// What a solver status that is not a success means, in a few words ("" if nothing to add).
+std::string ExplainStatus(const std::string& status) {
+  if (status == "Infeasible_Problem_Detected") return "the constraints are locally infeasible";
+  if (status == "Restoration_Failed") return "the feasibility restoration phase failed";
+  if (status == "Maximum_Iterations_Exceeded") return "solver.max_iter reached";
+  if (status == "Maximum_CpuTime_Exceeded") return "solver.max_cpu_time reached";
+  if (status == "Invalid_Number_Detected")
+    return "a cost, constraint or derivative evaluated to NaN or Inf";
+  if (status == "Diverging_Iterates") return "the iterates diverged";
+  if (status == "Search_Direction_Becomes_Too_Small") return "no further progress possible";
+  if (status == "Error_In_Step_Computation") return "the linear solver failed";
+  if (status == "Not_Enough_Degrees_Of_Freedom") return "more equality constraints than variables";
+  return "";
 }
+}  // namespace
 
 VerifyReport VerifyPlan(const Problem& problem, const Trajectory& trajectory) {
   auto terrain = MakeTerrain(problem.terrain);
@@ -39,8 +54,12 @@ void FillSummary(PlanResult& result, int n_variables, int n_constraints) {
     s.message = "converged; plan passed the independent physics check";
   } else if (s.converged) {
     s.message = "converged, but the plan failed the independent physics check";
+  } else if (s.status == kStatusInterrupted) {
+    s.message = "interrupted (SIGINT/SIGTERM) after " + std::to_string(s.iterations) +
+                " iterations: the last iterate is written, marked converged: false";
   } else {
-    s.message = "did not converge (" + s.status +
+    const std::string why = ExplainStatus(s.status);
+    s.message = "did not converge (" + s.status + (why.empty() ? "" : ": " + why) +
                 "): no physically consistent plan was found; results are marked converged: false";
   }
 }
@@ -104,6 +123,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // Stage 2 runs unless stage 1 already clears the terrain, or used up the time budget (a
   // solve must end within max_cpu_time).
   const bool out_of_time = first.status == "Maximum_CpuTime_Exceeded" ||
+                           first.status == kStatusInterrupted ||
                            first.cpu_time_s >= p.solver.max_cpu_time;
   if (!out_of_time &&
       (!first.converged || full.nlp().MaxViolation(first.x) > opt.constr_viol_tol)) {

@@ -20,6 +20,7 @@
 #include "gait/gait.h"
 #include "problem/did_you_mean.h"
 #include "robots/robot_presets.h"
+#include "terrain/heightmap.h"
 
 namespace towr {
 namespace {
@@ -345,9 +346,17 @@ bool ReadFileText(const fs::path& path, std::string* text, std::string* why) {
     *why = "cannot open it for reading";
     return false;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  *text = buffer.str();
+  // A YAML task is kilobytes; a bigger file is a mistake (and yaml-cpp needs seconds per
+  // 10 MB). Read at most one byte more than the limit, so /dev/zero or a pipe ends too.
+  constexpr std::streamsize kMaxYamlBytes = 4 << 20;
+  std::string buffer(static_cast<size_t>(kMaxYamlBytes) + 1, '\0');
+  in.read(buffer.data(), kMaxYamlBytes + 1);
+  buffer.resize(static_cast<size_t>(in.gcount()));
+  if (static_cast<std::streamsize>(buffer.size()) > kMaxYamlBytes) {
+    *why = "larger than the 4 MiB limit of a YAML file";
+    return false;
+  }
+  *text = std::move(buffer);
   return true;
 }
 
@@ -803,6 +812,38 @@ const std::vector<std::string> kOutputKeys = {"sample_dt", "render"};
 const std::vector<std::string> kRenderKeys = {"frames", "video", "fps", "width", "height"};
 const int kMaxStepsPerFoot = 100;
 
+/// On a height map, the start and goal base xy (`pos` under `initial.base` / `goal.base`) must
+/// lie on the grid: beyond it the terrain is the clamped border height, not the ground the map
+/// describes. A coordinate the goal leaves free is not checked.
+void CheckOnHeightMap(const At& root, const Problem& p) {
+  if (p.terrain.type != TerrainType::kHeightmap) return;
+  const std::unique_ptr<Terrain> terrain = MakeTerrain(p.terrain);  // built before: cannot throw
+  const auto* map = dynamic_cast<const HeightMapTerrain*>(terrain.get());
+  if (!map) return;
+  const Eigen::Vector2d lo = map->origin(), hi = map->max_corner();
+  const auto num = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.6g", v);
+    return std::string(text);
+  };
+  const auto check = [&](const char* part, const BaseState& base,
+                         const std::vector<std::string>& free) {
+    const At pos = Child(Child(Child(root, part), "base"), "pos");
+    for (int k = 0; k < 2; ++k) {
+      if (std::find(free.begin(), free.end(), k == 0 ? "x" : "y") != free.end()) continue;
+      const double v = base.pos[k];
+      if (v >= lo[k] && v <= hi[k]) continue;
+      Fail(pos.present ? pos : Child(root, part),
+           std::string(part) + " base " + (k == 0 ? "x" : "y") + " = " + num(v) +
+               " m is outside the height map, which covers x " + num(lo.x()) + " .. " +
+               num(hi.x()) + " m, y " + num(lo.y()) + " .. " +
+               num(hi.y()) + " m (" + p.terrain.file + ")");
+    }
+  };
+  check("initial", p.initial.base, {});
+  check("goal", p.goal.base, p.goal.free);
+}
+
 std::vector<std::string> FootNames(const RobotModel& robot) {
   std::vector<std::string> names;
   for (const auto& f : robot.feet) names.push_back(f.name);
@@ -1200,6 +1241,7 @@ Problem ReadProblem(const YAML::Node& doc, const Source& src, const std::string&
   CheckMap(goal, {"base", "free"});
   ReadBase(Child(goal, "base"), &p.goal.base);
   if (const At a = Child(goal, "free"); a.present) p.goal.free = ReadFree(a);
+  CheckOnHeightMap(root, p);
 
   ReadGait(Child(root, "gait"), p.robot, p.duration, &p.gait);
   ReadDiscretization(Child(root, "discretization"), &p.discretization);
