@@ -2,6 +2,7 @@
 // The only file of the project that includes yaml-cpp.
 #include "problem/problem_loader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -356,6 +357,18 @@ bool ReadFileText(const fs::path& path, std::string* text, std::string* why) {
     *why = "larger than the 4 MiB limit of a YAML file";
     return false;
   }
+  // An empty file is a failed write far more often than a wish for all defaults ({} is that).
+  std::istringstream lines(buffer);
+  std::string line;
+  bool content = false;
+  while (!content && std::getline(lines, line)) {
+    const size_t first = line.find_first_not_of(" \t\r\f\v");
+    content = first != std::string::npos && line[first] != '#';
+  }
+  if (!content) {
+    *why = "it holds no YAML (empty, or only blanks and comments); write {} for all defaults";
+    return false;
+  }
   *text = std::move(buffer);
   return true;
 }
@@ -379,8 +392,10 @@ class DocumentStarts : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    last_scalar = mark;
+  }
   void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
@@ -389,7 +404,29 @@ class DocumentStarts : public YAML::EventHandler {
   void OnMapEnd() override {}
 
   YAML::Mark last = YAML::Mark::null_mark();
+  YAML::Mark last_scalar = YAML::Mark::null_mark();
 };
+
+/// True if a quoted scalar starts at `pos` of `text` and has no closing quote. yaml-cpp 0.7
+/// accepts such a scalar and lets it swallow the rest of the file ("name: \"x" and every line
+/// after it becomes the name); only the last scalar of a document can be one.
+bool UnterminatedQuote(const std::string& text, int pos) {
+  if (pos < 0 || pos >= static_cast<int>(text.size())) return false;
+  const char quote = text[pos];
+  if (quote != '"' && quote != '\'') return false;
+  for (size_t i = static_cast<size_t>(pos) + 1; i < text.size(); ++i) {
+    if (quote == '"' && text[i] == '\\') {
+      ++i;  // escaped character
+    } else if (text[i] == quote) {
+      if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+        ++i;  // '' is a quote inside a single-quoted scalar
+      } else {
+        return false;
+      }
+    }
+  }
+  return true;
+}
 
 /// Parses one YAML document; syntax errors become InputError with the parser's position.
 YAML::Node ParseYaml(const std::string& text, const std::string& file) {
@@ -406,6 +443,9 @@ YAML::Node ParseYaml(const std::string& text, const std::string& file) {
     DocumentStarts starts;
     if (!parser.HandleNextDocument(starts)) return YAML::Node();  // empty or comments only
     const YAML::Mark first = starts.last;
+    if (UnterminatedQuote(text, starts.last_scalar.pos)) {
+      throw where(starts.last_scalar, "invalid YAML: quoted text without its closing quote");
+    }
     if (parser.HandleNextDocument(starts)) {
       const YAML::Mark second = starts.last;
       if (second.pos == first.pos) {
@@ -418,6 +458,10 @@ YAML::Node ParseYaml(const std::string& text, const std::string& file) {
       throw where(second, "expected one YAML document, found a second one here");
     }
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for its nesting limit is "bad file".
+    throw where(e.mark, "invalid YAML: lists/mappings nested " + std::to_string(e.depth()) +
+                            " levels deep, the YAML reader's limit");
   } catch (const YAML::ParserException& e) {
     throw where(e.mark, "invalid YAML: " + e.msg);
   }

@@ -1,0 +1,3 @@
+# a task that was never written
+
+   

@@ -1,0 +1,3 @@
+name: x
+robot: monoped
+duration: .nan

@@ -1,0 +1,3 @@
+name: x
+formulation: srbd_phasee
+robot: monoped

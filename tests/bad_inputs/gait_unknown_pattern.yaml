@@ -1,0 +1,3 @@
+name: x
+robot: hyq
+gait: {pattern: gallopp}

@@ -1,0 +1,8 @@
+name: r
+robot:
+  name: r
+  mass: 20
+  inertia: [[1.2, 0, 0], [0, 5.5, 0], [0, 0, 6]]
+  feet: [{name: F, nominal: [0, 0, -0.58]}]
+  range_of_motion: [0.25, -0.15, 0.2]
+duration: 2.4

@@ -1,0 +1,2 @@
+name: x
+robot: data/no_such_robot.yaml

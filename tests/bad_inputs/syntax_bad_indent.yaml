@@ -1,0 +1,6 @@
+name: x
+robot: monoped
+goal:
+  base:
+    pos: [1, 0, nominal]
+   rpy: [0, 0, 0]

@@ -1,0 +1,3 @@
+name: x
+goal:
+	base: {pos: [1, 0, nominal]}

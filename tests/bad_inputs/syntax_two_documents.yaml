@@ -1,0 +1,4 @@
+name: x
+robot: monoped
+---
+name: y

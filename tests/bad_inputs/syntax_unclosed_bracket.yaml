@@ -1,0 +1,3 @@
+name: x
+robot: monoped
+goal: {base: {pos: [1, 0, nominal}}

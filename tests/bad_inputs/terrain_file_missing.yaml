@@ -1,0 +1,3 @@
+name: x
+robot: monoped
+terrain: data/no_such_terrain.yaml

@@ -1,0 +1,3 @@
+name: x
+robot: monoped
+terrain: {type: flat, friction: -0.5}

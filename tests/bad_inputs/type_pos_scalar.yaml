@@ -1,0 +1,4 @@
+name: x
+robot: monoped
+duration: 2.4
+goal: {base: {pos: 5}}

@@ -1,0 +1,3 @@
+name: x
+robot: monoped
+durration: 2.4
