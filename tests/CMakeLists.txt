@@ -8,7 +8,7 @@ target_link_libraries(unit_tests PRIVATE towr_core GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
   TOWR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TOWR_CLI_PATH="$<TARGET_FILE:towr-cli>")
 add_dependencies(unit_tests towr-cli)
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # End-to-end: each public problem solves (exit 0: converged and the plan passes the
 # independent check), then `verify` re-checks the written result.
@@ -97,3 +97,6 @@ add_test(NAME batch_fanout_recipes
                  "-DNAMES=hopper_flat;hyq_walk_flat" -DOUT=${CMAKE_BINARY_DIR}/fanout_recipes
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_recipes.cmake)
 set_tests_properties(batch_fanout_recipes PROPERTIES TIMEOUT 300)
+
+# The end-to-end solves that .ci/run repeats in the sanitizer build (docs/hardening.md).
+set_tests_properties(e2e_hopper_flat e2e_zmp_walk_hyq e2e_footholds_forward PROPERTIES LABELS sanitize)

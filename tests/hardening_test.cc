@@ -258,6 +258,27 @@ TEST(SolverFaults, IterationLimitIsExplained) {
   EXPECT_NE(plan.summary.message.find("infeasible"), std::string::npos);
 }
 
+// An Ipopt failure status through the CLI: exit 1, results written and marked not converged,
+// the status named and explained.
+TEST(SolverFaults, IterationLimitThroughTheCli) {
+  const fs::path scratch = ScratchDir();
+  const std::string command = "'" + std::string(TOWR_CLI_PATH) + "' solve '" + TOWR_SOURCE_DIR +
+                              "/problems/hopper_flat.yaml' -q --set solver.max_iter=2 -o '" +
+                              (scratch / "out").string() + "' 2>'" +
+                              (scratch / "err.txt").string() + "' </dev/null";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string summary = ReadAll(scratch / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"Maximum_Iterations_Exceeded\""), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("\"converged\": false"), std::string::npos) << summary;
+  EXPECT_NE(ReadAll(scratch / "err.txt").find("solver.max_iter reached"), std::string::npos)
+      << ReadAll(scratch / "err.txt");
+  EXPECT_GT(fs::file_size(scratch / "out" / "trajectory.csv"), 0u);
+  fs::remove_all(scratch);
+}
+
 // ---------------------------------------------------------------------------------------------
 // SIGINT / SIGTERM during a solve.
 

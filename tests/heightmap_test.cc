@@ -521,7 +521,8 @@ TEST_F(HeightMapFiles, CsvErrorsNameLineAndColumn) {
 
 TEST_F(HeightMapFiles, ScaledHeightMustStayFinite) {
   const std::string path = Write("big.csv", "0,0,0,0\n0,1e300,0,0\n0,0,0,0\n0,0,0,0\n");
-  EXPECT_NO_THROW(ReadHeightGridCsv(path, 1.0, 0.0));
+  // 1e300 itself is refused too: beyond +-1e6 m the spline can overflow (docs/hardening.md).
+  EXPECT_THROW(ReadHeightGridCsv(path, 1.0, 0.0), InputError);
   try {
     ReadHeightGridCsv(path, 1e10, 0.0);
     ADD_FAILURE() << "no error";
@@ -602,8 +603,11 @@ TEST_F(HeightMapFiles, ProblemResolvesMapPathsAndBuildsTheTerrain) {
   std::ofstream(dir_ / "sub" / "t.yaml")
       << "type: heightmap\nfile: ../m.csv\norigin: [1, 2]\nresolution: 0.1\nz_scale: 2\n"
          "z_offset: 0.05\nfriction: 0.8\n";
-  const Problem p = LoadProblemFromString("terrain: sub/t.yaml\n", (dir_ / "p.yaml").string(),
-                                          dir_.string());
+  // Start and goal must lie on the map (docs/hardening.md).
+  const Problem p = LoadProblemFromString(
+      "terrain: sub/t.yaml\ninitial: {base: {pos: [1.2, 2.2, nominal]}}\n"
+      "goal: {base: {pos: [1.3, 2.2, nominal]}}\n",
+      (dir_ / "p.yaml").string(), dir_.string());
   EXPECT_EQ(p.terrain.file, (dir_ / "m.csv").string());
   const auto t = MakeTerrain(p.terrain);
   EXPECT_NEAR(t->Height(1.2, 2.2), 0.05 + 2 * 0.2, 1e-12);

@@ -27,6 +27,11 @@ namespace {
   throw InputError(path, line, column, "", message);
 }
 
+// Heights beyond +-1000 km are a unit mistake, and near the double range the spline's
+// coefficients overflow to inf (found by tests/fuzz/fuzz_heightmap).
+constexpr double kMaxAbsHeight = 1e6;  // [m]
+constexpr const char* kMaxAbsHeightText = "+-1e6 m (a unit mistake?)";
+
 std::string SizeText(long nx, long ny) {
   return std::to_string(nx) + " x " + std::to_string(ny) + " (columns x rows)";
 }
@@ -308,6 +313,10 @@ HeightGrid ReadHeightGridCsv(const std::string& path, double z_scale, double z_o
         FailFile(path, line, column,
                  where() + ": z_offset + z_scale * " + Quote(field) + " overflows");
       }
+      if (std::abs(z) > kMaxAbsHeight) {
+        FailFile(path, line, column,
+                 where() + ": height " + Quote(field) + " is beyond " + kMaxAbsHeightText);
+      }
       grid.z.push_back(z);
       ++count;
       if (grid.ny == 0 && count > kHeightGridMaxSide) CheckGridNotTooLarge(path, line, count, 1);
@@ -374,7 +383,14 @@ HeightGrid ReadHeightGridPng(const std::string& path, double z_scale, double z_o
     const png_byte* row = rows[j];
     for (png_uint_32 i = 0; i < width; ++i) {
       const unsigned value = (static_cast<unsigned>(row[2 * i]) << 8) | row[2 * i + 1];
-      grid.z[static_cast<size_t>(j) * width + i] = z_offset + z_scale * value;
+      const double z = z_offset + z_scale * value;
+      if (!(std::abs(z) <= kMaxAbsHeight)) {
+        FailFile(path, 0, 0,
+                 "pixel (" + std::to_string(i) + ", " + std::to_string(j) + ") = " +
+                     std::to_string(value) + ": z_offset + z_scale * value is beyond " +
+                     kMaxAbsHeightText);
+      }
+      grid.z[static_cast<size_t>(j) * width + i] = z;
     }
   }
   return grid;

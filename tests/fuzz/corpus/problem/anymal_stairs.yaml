@@ -1,0 +1,8 @@
+# ANYmal walking to x = 2.1 in 2.4 s over TOWR's stairs terrain (TOWR's default app task).
+name: anymal_stairs
+robot: anymal
+terrain: stairs
+duration: 2.4
+goal:
+  base: {pos: [2.1, 0, nominal]}
+gait: {pattern: walk, steps_per_foot: 4}

@@ -1,0 +1,8 @@
+# HyQ trotting 1 m in 2 s on flat ground.
+name: hyq_trot_flat
+robot: hyq
+terrain: flat
+duration: 2.0
+goal:
+  base: {pos: [1.0, 0, nominal]}
+gait: {pattern: trot, steps_per_foot: 4}
