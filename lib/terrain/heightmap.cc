@@ -28,7 +28,7 @@ namespace {
 }
 
 // Heights beyond +-1000 km are a unit mistake, and near the double range the spline's
-// coefficients overflow to inf (found by tests/fuzz/fuzz_heightmap).
+// coefficients overflow to inf (tests/fuzz/regressions/heightmap).
 constexpr double kMaxAbsHeight = 1e6;  // [m]
 constexpr const char* kMaxAbsHeightText = "+-1e6 m (a unit mistake?)";
 
