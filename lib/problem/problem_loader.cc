@@ -2,6 +2,7 @@
 // The only file of the project that includes yaml-cpp.
 #include "problem/problem_loader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -22,6 +23,7 @@
 #include "problem/did_you_mean.h"
 #include "robots/builtin_meshes.h"
 #include "robots/robot_presets.h"
+#include "terrain/heightmap.h"
 
 namespace towr {
 namespace {
@@ -347,9 +349,29 @@ bool ReadFileText(const fs::path& path, std::string* text, std::string* why) {
     *why = "cannot open it for reading";
     return false;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  *text = buffer.str();
+  // A YAML task is kilobytes; a bigger file is a mistake (and yaml-cpp needs seconds per
+  // 10 MB). Read at most one byte more than the limit, so /dev/zero or a pipe ends too.
+  constexpr std::streamsize kMaxYamlBytes = 4 << 20;
+  std::string buffer(static_cast<size_t>(kMaxYamlBytes) + 1, '\0');
+  in.read(buffer.data(), kMaxYamlBytes + 1);
+  buffer.resize(static_cast<size_t>(in.gcount()));
+  if (static_cast<std::streamsize>(buffer.size()) > kMaxYamlBytes) {
+    *why = "larger than the 4 MiB limit of a YAML file";
+    return false;
+  }
+  // An empty file is a failed write far more often than a wish for all defaults ({} is that).
+  std::istringstream lines(buffer);
+  std::string line;
+  bool content = false;
+  while (!content && std::getline(lines, line)) {
+    const size_t first = line.find_first_not_of(" \t\r\f\v");
+    content = first != std::string::npos && line[first] != '#';
+  }
+  if (!content) {
+    *why = "it holds no YAML (empty, or only blanks and comments); write {} for all defaults";
+    return false;
+  }
+  *text = std::move(buffer);
   return true;
 }
 
@@ -384,8 +406,10 @@ class DocumentStarts : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    last_scalar = mark;
+  }
   void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
@@ -394,7 +418,29 @@ class DocumentStarts : public YAML::EventHandler {
   void OnMapEnd() override {}
 
   YAML::Mark last = YAML::Mark::null_mark();
+  YAML::Mark last_scalar = YAML::Mark::null_mark();
 };
+
+/// True if a quoted scalar starts at `pos` of `text` and has no closing quote. yaml-cpp 0.7
+/// accepts such a scalar and lets it swallow the rest of the file ("name: \"x" and every line
+/// after it becomes the name); only the last scalar of a document can be one.
+bool UnterminatedQuote(const std::string& text, int pos) {
+  if (pos < 0 || pos >= static_cast<int>(text.size())) return false;
+  const char quote = text[pos];
+  if (quote != '"' && quote != '\'') return false;
+  for (size_t i = static_cast<size_t>(pos) + 1; i < text.size(); ++i) {
+    if (quote == '"' && text[i] == '\\') {
+      ++i;  // escaped character
+    } else if (text[i] == quote) {
+      if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+        ++i;  // '' is a quote inside a single-quoted scalar
+      } else {
+        return false;
+      }
+    }
+  }
+  return true;
+}
 
 /// Parses one YAML document; syntax errors become InputError with the parser's position.
 YAML::Node ParseYaml(const std::string& text, const std::string& file) {
@@ -411,6 +457,9 @@ YAML::Node ParseYaml(const std::string& text, const std::string& file) {
     DocumentStarts starts;
     if (!parser.HandleNextDocument(starts)) return YAML::Node();  // empty or comments only
     const YAML::Mark first = starts.last;
+    if (UnterminatedQuote(text, starts.last_scalar.pos)) {
+      throw where(starts.last_scalar, "invalid YAML: quoted text without its closing quote");
+    }
     if (parser.HandleNextDocument(starts)) {
       const YAML::Mark second = starts.last;
       if (second.pos == first.pos) {
@@ -423,6 +472,10 @@ YAML::Node ParseYaml(const std::string& text, const std::string& file) {
       throw where(second, "expected one YAML document, found a second one here");
     }
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for its nesting limit is "bad file".
+    throw where(e.mark, "invalid YAML: lists/mappings nested " + std::to_string(e.depth()) +
+                            " levels deep, the YAML reader's limit");
   } catch (const YAML::ParserException& e) {
     throw where(e.mark, "invalid YAML: " + e.msg);
   }
@@ -817,6 +870,38 @@ const std::vector<std::string> kLinearSolverNames = {"mumps"};
 const std::vector<std::string> kOutputKeys = {"sample_dt", "render"};
 const std::vector<std::string> kRenderKeys = {"frames", "video", "fps", "width", "height"};
 const int kMaxStepsPerFoot = 100;
+
+/// On a height map, the start and goal base xy (`pos` under `initial.base` / `goal.base`) must
+/// lie on the grid: beyond it the terrain is the clamped border height, not the ground the map
+/// describes. A coordinate the goal leaves free is not checked.
+void CheckOnHeightMap(const At& root, const Problem& p) {
+  if (p.terrain.type != TerrainType::kHeightmap) return;
+  const std::unique_ptr<Terrain> terrain = MakeTerrain(p.terrain);  // built before: cannot throw
+  const auto* map = dynamic_cast<const HeightMapTerrain*>(terrain.get());
+  if (!map) return;
+  const Eigen::Vector2d lo = map->origin(), hi = map->max_corner();
+  const auto num = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.6g", v);
+    return std::string(text);
+  };
+  const auto check = [&](const char* part, const BaseState& base,
+                         const std::vector<std::string>& free) {
+    const At pos = Child(Child(Child(root, part), "base"), "pos");
+    for (int k = 0; k < 2; ++k) {
+      if (std::find(free.begin(), free.end(), k == 0 ? "x" : "y") != free.end()) continue;
+      const double v = base.pos[k];
+      if (v >= lo[k] && v <= hi[k]) continue;
+      Fail(pos.present ? pos : Child(root, part),
+           std::string(part) + " base " + (k == 0 ? "x" : "y") + " = " + num(v) +
+               " m is outside the height map, which covers x " + num(lo.x()) + " .. " +
+               num(hi.x()) + " m, y " + num(lo.y()) + " .. " +
+               num(hi.y()) + " m (" + p.terrain.file + ")");
+    }
+  };
+  check("initial", p.initial.base, {});
+  check("goal", p.goal.base, p.goal.free);
+}
 
 std::vector<std::string> FootNames(const RobotModel& robot) {
   std::vector<std::string> names;
@@ -1263,6 +1348,7 @@ Problem ReadProblem(const YAML::Node& doc, const Source& src, const std::string&
   CheckMap(goal, {"base", "free"});
   ReadBase(Child(goal, "base"), &p.goal.base);
   if (const At a = Child(goal, "free"); a.present) p.goal.free = ReadFree(a);
+  CheckOnHeightMap(root, p);
 
   ReadGait(Child(root, "gait"), p.robot, p.duration, &p.gait);
   ReadDiscretization(Child(root, "discretization"), &p.discretization);
