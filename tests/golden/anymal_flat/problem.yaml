@@ -13,7 +13,7 @@ robot:
   range_of_motion: [0.15, 0.1, 0.1]
   max_normal_force: 1000
   foot_vertices: [[0, 0]]
-  visual: {leg_lengths: [0.25, 0.25], body_size: [0.6, 0.3, 0.15], mesh: ~, mesh_scale: 1, mesh_offset: [0, 0, 0]}
+  visual: {leg_lengths: [0.25, 0.25], body_size: [0.6, 0.3, 0.15], mesh: builtin:anymal.obj, mesh_scale: 1, mesh_offset: [0, 0, 0]}
 terrain:
   type: flat
   height: 0
@@ -51,7 +51,7 @@ solver:
 output:
   sample_dt: 0.01
   render: {frames: true, video: true, fps: 30, width: 960, height: 540}
-swing_clearance: {enabled: true, height: 0, samples: 3}
+swing_clearance: {enabled: true, height: 0, samples: 5}
 verify:
   lin_residual_rms: 2
   ang_residual_rms: 3
@@ -62,4 +62,4 @@ verify:
   goal_tolerance: 0.02
   omega_consistency: 0.01
   acceleration_consistency: 0.05
-  range_of_motion: ~
+  range_of_motion: 0.05
