@@ -254,11 +254,11 @@ class RangeOfMotionConstraint : public ConstraintSet {
     auto lin = m_.base_lin.MakeEval(), ang = m_.base_ang.MakeEval();
     std::vector<PhaseSpline::Eval> mot;
     for (int i = 0; i < m_.num_feet(); ++i) mot.push_back(m_.motion[i].MakeEval());
+    double t_base = std::numeric_limits<double>::quiet_NaN();
+    EulerZyx eu(Vec3::Zero());
     for (size_t k = 0; k < instants_.size(); ++k) {
       const RomInstant& in = instants_[k];
-      m_.base_lin.Evaluate(x, in.t, lin);
-      m_.base_ang.Evaluate(x, in.t, ang);
-      const EulerZyx eu(ang.value[0]);
+      if (in.t != t_base) EvaluateBase(x, in.t, lin, ang, eu, t_base);
       m_.motion[in.foot].Evaluate(x, in.t, mot[in.foot]);
       g.segment<3>(3 * k) = eu.R.transpose() * (mot[in.foot].value[0] - lin.value[0]) -
                             m_.robot.feet[in.foot].nominal_B;
@@ -269,11 +269,11 @@ class RangeOfMotionConstraint : public ConstraintSet {
     auto lin = m_.base_lin.MakeEval(), ang = m_.base_ang.MakeEval();
     std::vector<PhaseSpline::Eval> mot;
     for (int i = 0; i < m_.num_feet(); ++i) mot.push_back(m_.motion[i].MakeEval());
+    double t_base = std::numeric_limits<double>::quiet_NaN();
+    EulerZyx eu(Vec3::Zero());
     for (size_t k = 0; k < instants_.size(); ++k) {
       const RomInstant& in = instants_[k];
-      m_.base_lin.Evaluate(x, in.t, lin);
-      m_.base_ang.Evaluate(x, in.t, ang);
-      const EulerZyx eu(ang.value[0]);
+      if (in.t != t_base) EvaluateBase(x, in.t, lin, ang, eu, t_base);
       PhaseSpline::Eval& foot = mot[in.foot];
       m_.motion[in.foot].Evaluate(x, in.t, foot);
       const Vec3 rel = foot.value[0] - lin.value[0];
@@ -292,6 +292,15 @@ class RangeOfMotionConstraint : public ConstraintSet {
   }
 
  private:
+  /// The base at time t (instants of one time are consecutive: evaluated once per time).
+  void EvaluateBase(const Eigen::VectorXd& x, double t, PhaseSpline::Eval& lin,
+                    PhaseSpline::Eval& ang, EulerZyx& eu, double& t_base) const {
+    m_.base_lin.Evaluate(x, t, lin);
+    m_.base_ang.Evaluate(x, t, ang);
+    eu = EulerZyx(ang.value[0]);
+    t_base = t;
+  }
+
   const SrbdModel& m_;
   std::vector<RomInstant> instants_;
   std::vector<std::vector<int>> pat_lin_, pat_ang_, pat_motion_;
