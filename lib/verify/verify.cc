@@ -334,14 +334,22 @@ VerifyReport Verify(const Problem& problem, const Terrain& terrain, const Trajec
     rep.goal_error = std::sqrt(sq);
   }
 
-  // --- Omega consistency: omega_W vs C(rpy) d(rpy)/dt with d/dt by central differences.
-  // The three-point difference has a truncation error ~ (h^2/6) rpy'''. It is estimated per
-  // sample by Richardson: e = |D_h - D_2h| / 3 (D_2h from the samples k-2, k, k+2), and the
-  // reported inconsistency is max_k max(0, |omega_k - C D_h| - 2 |C e|): what cannot be
-  // explained by the sampling (factor 2 covers higher-order terms and non-uniform steps).
-  // Needs 5 samples; interior samples k = 2 .. n-3.
+  // --- Consistency of the sampled derivatives, by central differences over samples
+  // k-1, k, k+1 (D_h) and k-2, k, k+2 (D_2h); needs 5 samples, interior k = 2 .. n-3.
+  // * Omega: omega_W vs C(rpy) d(rpy)/dt. The three-point difference has a truncation error
+  //   ~ (h^2/6) rpy'''; Richardson estimates it as e = |D_h - D_2h| / 3, and the inconsistency
+  //   is max_k max(0, |omega_k - C D_h| - 2 |C e|): what the sampling cannot explain (factor 2
+  //   covers higher-order terms and non-uniform steps).
+  // * Accelerations (linear, and angular in the world frame) vs D(velocity), with the same
+  //   Richardson allowance or, where larger, the second difference of the sampled
+  //   accelerations |a_{k+1} - 2 a_k + a_{k-1}|: next to a jerk jump (piecewise cubic motion
+  //   sampled coarsely) the central difference is off by ~|jerk jump| h / 8 while the second
+  //   difference is ~|jerk jump| h; at an acceleration jump (zmp_footholds joins its CoM pieces
+  //   in position and velocity only) it is the jump. Catches accelerations that do not belong
+  //   to the motion (e.g. a column off by 1 m/s^2), which the SRBD residual would only see
+  //   through its RMS.
   if (times_increasing) {
-    double worst = 0;
+    double worst_omega = 0, worst_acc = 0;
     for (size_t k = 2; k + 2 < samples.size(); ++k) {
       const auto& sm2 = samples[k - 2];
       const auto& sm1 = samples[k - 1];
@@ -356,58 +364,36 @@ VerifyReport Verify(const Problem& problem, const Terrain& terrain, const Trajec
       const double mismatch = (s0.base_ang_vel - c * d_h).norm();
       const double fd_error = (c * (d_h - d_2h)).norm() / 3.0;
       const double v = mismatch - 2.0 * fd_error;
-      if (v > worst || std::isnan(v)) worst = v;
-    }
-    rep.omega_inconsistency = worst;
-  } else {
-    rep.omega_inconsistency = kNaN;
-  }
+      if (v > worst_omega || std::isnan(v)) worst_omega = v;
 
-  // --- Acceleration consistency: the sampled base accelerations (linear, and angular in the
-  // world frame) vs central differences of the sampled velocities, with the same Richardson
-  // allowance for the truncation error as above (a piecewise polynomial with a jerk jump
-  // between two samples makes D_h and D_2h differ, so kinks are not flagged). Catches
-  // accelerations that do not belong to the motion (e.g. a column off by 1 m/s^2), which the
-  // SRBD residual alone would only see through its RMS.
-  if (times_increasing) {
-    double worst = 0;
-    for (size_t k = 2; k + 2 < samples.size(); ++k) {
-      const auto& sm2 = samples[k - 2];
-      const auto& sm1 = samples[k - 1];
-      const auto& s0 = samples[k];
-      const auto& sp1 = samples[k + 1];
-      const auto& sp2 = samples[k + 2];
       for (int kind = 0; kind < 2; ++kind) {
         auto vel = [kind](const TrajectorySample& q) {
           return kind == 0 ? q.base_lin_vel : q.base_ang_vel;
         };
-        const Vector3d acc = kind == 0 ? s0.base_lin_acc : s0.base_ang_acc;
-        const Vector3d d_h = CentralDerivative(vel(s0) - vel(sm1), s0.t - sm1.t,
-                                               vel(sp1) - vel(s0), sp1.t - s0.t);
-        const Vector3d d_2h = CentralDerivative(vel(s0) - vel(sm2), s0.t - sm2.t,
-                                                vel(sp2) - vel(s0), sp2.t - s0.t);
-        // One-sided differences explain a sample that sits on an acceleration jump (e.g.
-        // zmp_footholds joins its CoM pieces in position and velocity only): their error is
-        // at most |D+ - D-| (= jerk * h for a smooth motion, = the jump at a kink).
-        const Vector3d d_fwd = (vel(sp1) - vel(s0)) / (sp1.t - s0.t);
-        const Vector3d d_bwd = (vel(s0) - vel(sm1)) / (s0.t - sm1.t);
-        const double one_sided = (d_fwd - d_bwd).norm();
-        // Next to a jerk jump (piecewise cubic motion sampled coarsely) the central
-        // difference is off by up to ~|jerk jump| h / 8; the second difference of the sampled
-        // accelerations is ~|jerk jump| h there (and ~a'' h^2 elsewhere), so it bounds that.
-        auto acc_of = [kind](const TrajectorySample& q) {
+        auto acc = [kind](const TrajectorySample& q) {
           return kind == 0 ? q.base_lin_acc : q.base_ang_acc;
         };
-        const double curvature = (acc_of(sp1) - 2.0 * acc + acc_of(sm1)).norm();
-        const double v = std::min({(acc - d_h).norm() - 2.0 * (d_h - d_2h).norm() / 3.0,
-                                   (acc - d_h).norm() - curvature,
-                                   (acc - d_fwd).norm() - one_sided,
-                                   (acc - d_bwd).norm() - one_sided});
-        if (v > worst || std::isnan(v)) worst = v;
+        const Vector3d a_h = CentralDerivative(vel(s0) - vel(sm1), s0.t - sm1.t,
+                                               vel(sp1) - vel(s0), sp1.t - s0.t);
+        const Vector3d a_2h = CentralDerivative(vel(s0) - vel(sm2), s0.t - sm2.t,
+                                                vel(sp2) - vel(s0), sp2.t - s0.t);
+        const double allowance = std::max(2.0 * (a_h - a_2h).norm() / 3.0,
+                                          (acc(sp1) - 2.0 * acc(s0) + acc(sm1)).norm());
+        // One-sided differences explain a sample that sits right on a kink: their error is at
+        // most |D+ - D-| (jerk h for a smooth motion, the jump at a kink).
+        const Vector3d a_fwd = (vel(sp1) - vel(s0)) / (sp1.t - s0.t);
+        const Vector3d a_bwd = (vel(s0) - vel(sm1)) / (s0.t - sm1.t);
+        const double one_sided = (a_fwd - a_bwd).norm();
+        const double va = std::min({(acc(s0) - a_h).norm() - allowance,
+                                    (acc(s0) - a_fwd).norm() - one_sided,
+                                    (acc(s0) - a_bwd).norm() - one_sided});
+        if (va > worst_acc || std::isnan(va)) worst_acc = va;
       }
     }
-    rep.acceleration_inconsistency = worst;
+    rep.omega_inconsistency = worst_omega;
+    rep.acceleration_inconsistency = worst_acc;
   } else {
+    rep.omega_inconsistency = kNaN;
     rep.acceleration_inconsistency = kNaN;
   }
 
