@@ -1184,32 +1184,35 @@ int ReadEvenSize(const At& at) {
   return v;
 }
 
-const std::vector<std::string> kVerifyKeys = {
-    "lin_residual_rms", "ang_residual_rms", "force_violation_rel", "penetration",
-    "slip", "stance_height", "goal_tolerance", "omega_consistency",
-    "acceleration_consistency", "range_of_motion"};
+/// The `verify:` limits: one table for the key check, the reader and the writer. Every
+/// limit is a positive number; range_of_motion may also be null (= reported only).
+struct VerifyLimitKey {
+  const char* key;
+  double VerifyLimits::*value;
+};
+constexpr VerifyLimitKey kVerifyLimitKeys[] = {
+    {"lin_residual_rms", &VerifyLimits::lin_residual_rms},
+    {"ang_residual_rms", &VerifyLimits::ang_residual_rms},
+    {"force_violation_rel", &VerifyLimits::force_violation_rel},
+    {"penetration", &VerifyLimits::penetration},
+    {"slip", &VerifyLimits::slip},
+    {"stance_height", &VerifyLimits::stance_height},
+    {"goal_tolerance", &VerifyLimits::goal_tolerance},
+    {"omega_consistency", &VerifyLimits::omega_consistency},
+    {"acceleration_consistency", &VerifyLimits::acceleration_consistency},
+    {"range_of_motion", &VerifyLimits::range_of_motion}};
+constexpr const char* kNullableVerifyKey = "range_of_motion";
 
 void ReadVerify(const At& at, VerifyLimits* v) {
-  CheckMap(at, kVerifyKeys);
-  struct Entry {
-    const char* key;
-    double* value;
-  };
-  const Entry entries[] = {{"lin_residual_rms", &v->lin_residual_rms},
-                           {"ang_residual_rms", &v->ang_residual_rms},
-                           {"force_violation_rel", &v->force_violation_rel},
-                           {"penetration", &v->penetration},
-                           {"slip", &v->slip},
-                           {"stance_height", &v->stance_height},
-                           {"goal_tolerance", &v->goal_tolerance},
-                           {"omega_consistency", &v->omega_consistency},
-                           {"acceleration_consistency", &v->acceleration_consistency}};
-  for (const Entry& e : entries) {
-    if (const At a = Child(at, e.key); a.present) *e.value = ReadPositive(a);
-  }
-  // range_of_motion: a limit [m], or null = reported only (the default).
-  if (const At a = Child(at, "range_of_motion"); a.present) {
-    v->range_of_motion = Given(a) ? ReadPositive(a) : std::numeric_limits<double>::infinity();
+  std::vector<std::string> keys;
+  for (const VerifyLimitKey& k : kVerifyLimitKeys) keys.push_back(k.key);
+  CheckMap(at, keys);
+  for (const VerifyLimitKey& k : kVerifyLimitKeys) {
+    const At a = Child(at, k.key);
+    if (!a.present) continue;
+    const bool nullable = std::string(k.key) == kNullableVerifyKey;
+    v->*k.value = (nullable && !Given(a)) ? std::numeric_limits<double>::infinity()
+                                          : ReadPositive(a);
   }
 }
 
@@ -1562,18 +1565,10 @@ YAML::Node ProblemToNode(const Problem& p) {
   clearance["samples"] = sc.samples;
   n["swing_clearance"] = Flow(clearance);
   YAML::Node verify(YAML::NodeType::Map);
-  verify["lin_residual_rms"] = Num(p.verify.lin_residual_rms);
-  verify["ang_residual_rms"] = Num(p.verify.ang_residual_rms);
-  verify["force_violation_rel"] = Num(p.verify.force_violation_rel);
-  verify["penetration"] = Num(p.verify.penetration);
-  verify["slip"] = Num(p.verify.slip);
-  verify["stance_height"] = Num(p.verify.stance_height);
-  verify["goal_tolerance"] = Num(p.verify.goal_tolerance);
-  verify["omega_consistency"] = Num(p.verify.omega_consistency);
-  verify["acceleration_consistency"] = Num(p.verify.acceleration_consistency);
-  verify["range_of_motion"] = std::isfinite(p.verify.range_of_motion)
-                                  ? Num(p.verify.range_of_motion)
-                                  : YAML::Node(YAML::NodeType::Null);
+  for (const VerifyLimitKey& k : kVerifyLimitKeys) {
+    const double value = p.verify.*k.value;
+    verify[k.key] = std::isfinite(value) ? Num(value) : YAML::Node(YAML::NodeType::Null);
+  }
   n["verify"] = verify;
   if (p.formulation == Formulation::kZmpFootholds) {
     const ZmpFootholdsConfig& c = p.zmp_footholds;
