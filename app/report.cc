@@ -66,12 +66,8 @@ void PrintVerifyReport(std::ostream& out, const Problem& problem, const VerifyRe
   Row(out, "stance foot slip", Fmt("%.3g m", r.max_stance_slip), Fmt("%.3g m", lim.slip));
   Row(out, "stance foot height error", Fmt("%.3g m", r.max_stance_height_error),
       Fmt("%.3g m", lim.stance_height));
-  if (std::isfinite(lim.range_of_motion)) {
-    Row(out, "range-of-motion violation", Fmt("%.3g m", r.max_range_of_motion_violation),
-        Fmt("%.3g m", lim.range_of_motion));
-  } else {
-    Row(out, "range-of-motion violation", Fmt("%.3g m", r.max_range_of_motion_violation));
-  }
+  Row(out, "range-of-motion violation", Fmt("%.3g m", r.max_range_of_motion_violation),
+      std::isfinite(lim.range_of_motion) ? Fmt("%.3g m", lim.range_of_motion) : "");
   Row(out, "goal position error", Fmt("%.3g m", r.goal_error), Fmt("%.3g m", lim.goal_tolerance));
   Row(out, "angular velocity vs Euler rates", Fmt("%.3g rad/s", r.omega_inconsistency),
       Fmt("%.3g rad/s", lim.omega_consistency));
