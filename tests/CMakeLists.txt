@@ -10,41 +10,31 @@ target_compile_definitions(unit_tests PRIVATE
 add_dependencies(unit_tests towr-cli)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# End-to-end: each public problem solves (exit 0: converged and the plan passes the
-# independent check), then `verify` re-checks the written result.
-# Problems of problems/ that do not converge yet are listed in docs/status.md and are
-# not registered here until they do (issue 2 stays open for them).
+# End-to-end: a problem solves (exit 0: converged and the plan passes the independent check),
+# then `verify` re-checks the written result.
+function(towr_e2e_solve timeout)
+  foreach(name ${ARGN})
+    add_test(NAME e2e_${name}
+             COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                     -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/${name}.yaml
+                     -DOUT=${CMAKE_BINARY_DIR}/e2e/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_solve.cmake)
+    set_tests_properties(e2e_${name} PROPERTIES TIMEOUT ${timeout})
+  endforeach()
+endfunction()
+
+# Public srbd_phase problems. Those that do not converge yet are listed in docs/status.md and
+# are not registered here until they do (issue 2 stays open for them).
 set(E2E_PROBLEMS hopper_flat biped_walk_flat hyq_walk_flat hyq_trot_flat anymal_flat anymal_slope)
 # Height-map terrains (issue 3, terrains/).
 list(APPEND E2E_PROBLEMS heightmap_rough heightmap_stones heightmap_ledge heightmap_hills)
-foreach(name ${E2E_PROBLEMS})
-  add_test(NAME e2e_${name}
-           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                   -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/${name}.yaml
-                   -DOUT=${CMAKE_BINARY_DIR}/e2e/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_solve.cmake)
-  set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 600)
-endforeach()
+towr_e2e_solve(600 ${E2E_PROBLEMS})
 
 # zmp_vertex problems (thesis ch. 4): each solves in seconds and passes the independent check.
-set(ZMP_E2E_PROBLEMS zmp_walk_hyq zmp_walk_hyq_4steps zmp_trot_hyq zmp_trot_hyq_4steps
+towr_e2e_solve(300 zmp_walk_hyq zmp_walk_hyq_4steps zmp_trot_hyq zmp_trot_hyq_4steps
     zmp_pace_hyq zmp_pace_hyq_4steps zmp_bound_hyq zmp_bound_hyq_4steps zmp_biped_walk
     zmp_limp_hyq zmp_walk_trot_transition zmp_push_recovery)
-foreach(name ${ZMP_E2E_PROBLEMS})
-  add_test(NAME e2e_${name}
-           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                   -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/${name}.yaml
-                   -DOUT=${CMAKE_BINARY_DIR}/e2e/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_solve.cmake)
-  set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 300)
-endforeach()
 # zmp_footholds (thesis ch. 3): the four tasks of thesis Table 3.1, milliseconds each.
-set(E2E_FOOTHOLDS_PROBLEMS footholds_stance footholds_side footholds_forward footholds_backward)
-foreach(name ${E2E_FOOTHOLDS_PROBLEMS})
-  add_test(NAME e2e_${name}
-           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                   -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/${name}.yaml
-                   -DOUT=${CMAKE_BINARY_DIR}/e2e/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_solve.cmake)
-  set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 120)
-endforeach()
+towr_e2e_solve(120 footholds_stance footholds_side footholds_forward footholds_backward)
 # The resolved problem.yaml of a zmp_footholds result reproduces it byte for byte.
 add_test(NAME e2e_reproducible_footholds_forward
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
