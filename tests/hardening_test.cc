@@ -276,6 +276,17 @@ TEST(SolverFaults, IterationLimitThroughTheCli) {
   EXPECT_NE(ReadAll(scratch / "err.txt").find("solver.max_iter reached"), std::string::npos)
       << ReadAll(scratch / "err.txt");
   EXPECT_GT(fs::file_size(scratch / "out" / "trajectory.csv"), 0u);
+  // The message names the constraint row violated most, with its set and what it stands for.
+  const std::string key = "largest constraint violation: ";
+  const size_t at = summary.find(key);
+  ASSERT_NE(at, std::string::npos) << summary;
+  const std::string rest = summary.substr(at + key.size());
+  bool named = false;
+  for (const char* set : {"dynamics by", "base_acceleration_continuity by", "range_of_motion by",
+                          "swing_range_of_motion by", "terrain by", "force by"})
+    named = named || rest.rfind(set, 0) == 0;
+  EXPECT_TRUE(named) << rest;
+  EXPECT_NE(rest.find(" ("), std::string::npos) << rest;
   fs::remove_all(scratch);
 }
 

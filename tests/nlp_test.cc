@@ -65,6 +65,54 @@ TEST(Nlp, DuplicateJacobianEntriesAreSummedBySolver) {
   EXPECT_NEAR(split.x[0], merged.x[0], 1e-9);
 }
 
+/// Two rows with bounds [0, 1] and [-1, 1] on x0 and x1, and a label per row.
+class BoxRows : public ConstraintSet {
+ public:
+  BoxRows() : ConstraintSet("box", 2) {}
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    lo << 0, -1;
+    hi << 1, 1;
+  }
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    g = x.head<2>();
+  }
+  void Jacobian(const Eigen::VectorXd&, JacobianWriter& jac) const override {
+    jac.Add(0, 0, 1.0);
+    jac.Add(1, 1, 1.0);
+  }
+  std::string RowLabel(int row) const override { return row == 0 ? "first" : "second"; }
+};
+
+TEST(Nlp, MostViolatedRowNamesSetRowAndAmount) {
+  Nlp nlp;
+  VariableSet v;
+  v.name = "v";
+  v.initial = Eigen::Vector2d(0, 0);
+  v.lower = Eigen::Vector2d::Constant(-10);
+  v.upper = Eigen::Vector2d::Constant(10);
+  nlp.AddVariables(v);
+  nlp.AddConstraint(std::make_unique<CubicConstraint>(false));  // 2 x0 + x1 - x0^3/10 = 2
+  nlp.AddConstraint(std::make_unique<BoxRows>());               // x0 in [0, 1], x1 in [-1, 1]
+  nlp.Finalize();
+  // (1, -4): the cubic row is -2.1 (off by 4.1), the box's second row off by 3.
+  Nlp::WorstRow w = nlp.MostViolatedRow(Eigen::Vector2d(1, -4));
+  EXPECT_EQ(w.set, "cubic");
+  EXPECT_EQ(w.label, "row 0");  // the default label
+  EXPECT_NEAR(w.violation, 4.1, 1e-12);
+  // (0, 2): the cubic row holds exactly, the box's second row is off by 1.
+  w = nlp.MostViolatedRow(Eigen::Vector2d(0, 2));
+  EXPECT_EQ(w.set, "box");
+  EXPECT_EQ(w.label, "second");
+  EXPECT_NEAR(w.violation, 1.0, 1e-12);
+  // (0.5, 1): the cubic row is 1.9875 (off by 0.0125), the box holds.
+  w = nlp.MostViolatedRow(Eigen::Vector2d(0.5, 1));
+  EXPECT_EQ(w.set, "cubic");
+  EXPECT_NEAR(w.violation, 0.0125, 1e-12);
+  // (1, 0.1): every row holds (up to rounding).
+  w = nlp.MostViolatedRow(Eigen::Vector2d(1, 0.1));
+  EXPECT_LT(w.violation, 1e-15) << w.set;
+}
+
 TEST(Nlp, SetInitialGuessClipsToBounds) {
   Nlp nlp;
   VariableSet v;

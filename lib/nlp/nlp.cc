@@ -111,4 +111,23 @@ double Nlp::MaxViolation(const Eigen::VectorXd& x) const {
   return v;
 }
 
+Nlp::WorstRow Nlp::MostViolatedRow(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd g(n_rows_), lo, hi;
+  Constraints(x, g);
+  ConstraintBounds(lo, hi);
+  WorstRow worst;
+  for (size_t c = 0; c < constraints_.size(); ++c) {
+    for (int r = 0; r < constraints_[c]->rows(); ++r) {
+      const int i = row_offsets_[c] + r;
+      const double v = std::max(lo[i] - g[i], g[i] - hi[i]);
+      if (v > worst.violation) {
+        worst.violation = v;
+        worst.set = constraints_[c]->name();
+        worst.label = constraints_[c]->RowLabel(r);
+      }
+    }
+  }
+  return worst;
+}
+
 }  // namespace towr

@@ -66,6 +66,8 @@ class ConstraintSet {
   virtual void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const = 0;
   /// Emits dg/dx; same (row, col) sequence at every x.
   virtual void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const = 0;
+  /// What row `row` of this set stands for, for messages (e.g. "t = 0.925 s, foot F, y").
+  virtual std::string RowLabel(int row) const { return "row " + std::to_string(row); }
 
  protected:
   void set_rows(int rows) { rows_ = rows; }
@@ -124,6 +126,13 @@ class Nlp {
   const std::vector<int>& pattern_cols() const { return pattern_cols_; }
   /// Largest violation of constraint and variable bounds at x.
   double MaxViolation(const Eigen::VectorXd& x) const;
+  /// The constraint row violated most at x: its set, the set's label of the row, and by how
+  /// much (in the row's own unit). `set` is empty if no row is violated.
+  struct WorstRow {
+    std::string set, label;
+    double violation = 0;
+  };
+  WorstRow MostViolatedRow(const Eigen::VectorXd& x) const;
 
  private:
   std::vector<VariableSet> variables_;

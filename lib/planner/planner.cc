@@ -1,5 +1,6 @@
 #include "planner/planner.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "formulations/srbd_phase/srbd_phase.h"
@@ -91,6 +92,16 @@ void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
   result.trajectory = sample(result.solver.x, p.output.sample_dt);
   result.verify = Verify(p, terrain, sample(result.solver.x, kVerifyDt));
   FillSummary(result, nlp.n_variables(), nlp.n_constraints());
+  // A failed solve says which constraint stopped it (the row violated most, in its unit).
+  if (!result.summary.converged && result.summary.status != kStatusInterrupted) {
+    const Nlp::WorstRow worst = nlp.MostViolatedRow(result.solver.x);
+    if (!worst.set.empty()) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%.3g", worst.violation);
+      result.summary.message += "; largest constraint violation: " + worst.set + " by " + value +
+                                " (" + worst.label + ")";
+    }
+  }
 }
 
 void CheckPlannable(const Problem& problem) {

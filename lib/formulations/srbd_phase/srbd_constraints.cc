@@ -1,7 +1,9 @@
 #include "formulations/srbd_phase/srbd_constraints.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "math/euler_zyx.h"
 #include "splines/hermite.h"
@@ -10,6 +12,14 @@ namespace towr {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr const char* kAxis[3] = {"x", "y", "z"};
+
+/// "t = 0.925 s" (times of the initial schedule: with optimized timing they may have moved).
+std::string TimeLabel(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "t = %.3f s", t);
+  return buf;
+}
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
@@ -34,6 +44,12 @@ class DynamicsConstraint : public ConstraintSet {
   void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
     lo.setZero();
     hi.setZero();
+  }
+
+  std::string RowLabel(int row) const override {
+    const int d = row % 6;
+    return TimeLabel(times_[row / 6]) + (d < 3 ? ", linear " : ", angular ") + kAxis[d % 3] +
+           (d < 3 ? " [m/s^2]" : " [N m]");
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
@@ -250,6 +266,12 @@ class RangeOfMotionConstraint : public ConstraintSet {
     }
   }
 
+  std::string RowLabel(int row) const override {
+    const RomInstant& in = instants_[row / 3];
+    return TimeLabel(in.t) + ", foot " + m_.robot.feet[in.foot].name + ", " + kAxis[row % 3] +
+           " in the base frame [m]";
+  }
+
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     auto lin = m_.base_lin.MakeEval(), ang = m_.base_ang.MakeEval();
     std::vector<PhaseSpline::Eval> mot;
@@ -325,6 +347,12 @@ class TerrainConstraint : public ConstraintSet {
     }
   }
 
+  std::string RowLabel(int row) const override {
+    const Row& r = rows_[row];
+    return "foot " + m_.robot.feet[r.foot].name + ", " + (r.stance ? "stance" : "swing") +
+           " node " + std::to_string(r.node) + " [m]";
+  }
+
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     for (size_t r = 0; r < rows_.size(); ++r) {
       const Vec3 p = m_.motion[rows_[r].foot].NodePos(x, rows_[r].node);
@@ -377,6 +405,14 @@ class SwingClearanceConstraint : public ConstraintSet {
   void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
     lo.setConstant(clearance_);
     hi.setConstant(kInf);
+  }
+
+  std::string RowLabel(int row) const override {
+    const Row& r = rows_[row];
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "foot %s, swing piece %d at %.2f of it [m]",
+                  m_.robot.feet[r.foot].name.c_str(), r.segment, r.fraction);
+    return buf;
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
