@@ -526,6 +526,16 @@ class ForceConstraint : public ConstraintSet {
     set_rows(5 * static_cast<int>(points_.size()));
   }
 
+  std::string RowLabel(int row) const override {
+    static const char* kRow[5] = {"normal force", "+t1 friction", "-t1 friction", "+t2 friction",
+                                  "-t2 friction"};
+    const PointRef& pt = points_[row / 5];
+    const auto& seg = m_.force[pt.foot].segments()[pt.segment];
+    return "foot " + m_.robot.feet[pt.foot].name + ", stance phase " + std::to_string(seg.phase) +
+           ", force piece " + std::to_string(seg.index) + " Bezier point " +
+           std::to_string(pt.bezier) + ", " + kRow[row % 5] + " [N]";
+  }
+
   void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
     for (size_t k = 0; k < points_.size(); ++k) {
       lo[5 * k] = 0;
