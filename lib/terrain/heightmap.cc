@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "problem/input_error.h"
+#include "terrain/bicubic_bspline.h"
 
 namespace towr {
 namespace {
@@ -201,23 +202,6 @@ class ClampedSplineSolver {
   std::vector<double> inv_pivot_;  ///< 1 / pivot
   std::vector<double> lower_;      ///< sub-diagonal
 };
-
-/// Uniform cubic B-spline basis at t in [0, 1] and its first two derivatives (per cell).
-void Basis(double t, double b[4], double db[4], double ddb[4]) {
-  const double t2 = t * t, t3 = t2 * t, s = 1 - t;
-  b[0] = s * s * s / 6;
-  b[1] = (3 * t3 - 6 * t2 + 4) / 6;
-  b[2] = (-3 * t3 + 3 * t2 + 3 * t + 1) / 6;
-  b[3] = t3 / 6;
-  db[0] = -s * s / 2;
-  db[1] = (3 * t2 - 4 * t) / 2;
-  db[2] = (-3 * t2 + 2 * t + 1) / 2;
-  db[3] = t2 / 2;
-  ddb[0] = s;
-  ddb[1] = 3 * t - 2;
-  ddb[2] = 1 - 3 * t;
-  ddb[3] = t;
-}
 
 /// Grid coordinate u (in samples) clamped to [0, n-1]; cell index in [0, n-2] and the local
 /// parameter t in [0, 1]; `inside` false when u was outside (derivative across is then 0).
@@ -458,26 +442,11 @@ void HeightMapTerrain::Eval(double x, double y, double* h, Eigen::Vector2d* g,
     return;
   }
   const Cell cx = Locate(u, grid_.nx), cy = Locate(v, grid_.ny);
-  double bx[4], dbx[4], ddbx[4], by[4], dby[4], ddby[4];
-  Basis(cx.t, bx, dbx, ddbx);
-  Basis(cy.t, by, dby, ddby);
-  // Partial sums over a for each b: s = sum_a c B, sx = sum_a c B', sxx = sum_a c B''.
-  double val = 0, gx = 0, gy = 0, hxx = 0, hxy = 0, hyy = 0;
-  for (int q = 0; q < 4; ++q) {
-    double s = 0, sx = 0, sxx = 0;
-    for (int p = 0; p < 4; ++p) {
-      const double c = C(cx.index - 1 + p, cy.index - 1 + q);
-      s += c * bx[p];
-      sx += c * dbx[p];
-      sxx += c * ddbx[p];
-    }
-    val += s * by[q];
-    gx += sx * by[q];
-    gy += s * dby[q];
-    hxx += sxx * by[q];
-    hxy += sx * dby[q];
-    hyy += s * ddby[q];
-  }
+  // Control point (cx.index - 1, cy.index - 1) of the cell, in the padded coefficient array.
+  const BicubicPatch pt =
+      EvaluateBicubicPatch(&c_[static_cast<size_t>(cy.index) * (grid_.nx + 2) + cx.index],
+                           grid_.nx + 2, cx.t, cy.t);
+  double val = pt.v, gx = pt.vx, gy = pt.vy, hxx = pt.vxx, hxy = pt.vxy, hyy = pt.vyy;
   // Outside the grid in a direction the height is constant along it.
   if (!cx.inside) gx = hxx = hxy = 0;
   if (!cy.inside) gy = hyy = hxy = 0;

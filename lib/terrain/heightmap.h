@@ -76,7 +76,6 @@ class HeightMapTerrain : public Terrain {
  private:
   /// Value, gradient and Hessian at (x, y) (any output may be null).
   void Eval(double x, double y, double* h, Eigen::Vector2d* g, Eigen::Matrix2d* H) const;
-  double C(int a, int b) const { return c_[static_cast<size_t>(b + 1) * (grid_.nx + 2) + a + 1]; }
 
   HeightGrid grid_;
   Eigen::Vector2d origin_;

@@ -3,25 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "terrain/bicubic_bspline.h"
+
 namespace towr {
 namespace {
-
-/// Uniform cubic B-spline basis at u in [0, 1) and its first two derivatives (per cell).
-void Basis(double u, double b[4], double db[4], double ddb[4]) {
-  const double u2 = u * u, u3 = u2 * u, v = 1 - u;
-  b[0] = v * v * v / 6;
-  b[1] = (3 * u3 - 6 * u2 + 4) / 6;
-  b[2] = (-3 * u3 + 3 * u2 + 3 * u + 1) / 6;
-  b[3] = u3 / 6;
-  db[0] = -v * v / 2;
-  db[1] = (9 * u2 - 12 * u) / 6;
-  db[2] = (-9 * u2 + 6 * u + 3) / 6;
-  db[3] = u2 / 2;
-  ddb[0] = v;
-  ddb[1] = 3 * u - 2;
-  ddb[2] = -3 * u + 1;
-  ddb[3] = u;
-}
 
 /// Separable sliding-window filter over a square of half-width k cells (max or mean),
 /// clamped at the borders.
@@ -76,20 +61,9 @@ bool EnvelopeTerrain::Eval(double x, double y, double* h, Eigen::Vector2d* g,
   const double fx = (x - origin_.x()) / res_, fy = (y - origin_.y()) / res_;
   const int i = static_cast<int>(std::floor(fx)), j = static_cast<int>(std::floor(fy));
   if (i < 1 || j < 1 || i + 2 >= nx_ || j + 2 >= ny_) return false;
-  double bx[4], dbx[4], ddbx[4], by[4], dby[4], ddby[4];
-  Basis(fx - i, bx, dbx, ddbx);
-  Basis(fy - j, by, dby, ddby);
-  double v = 0, vx = 0, vy = 0, vxx = 0, vxy = 0, vyy = 0;
-  for (int b = 0; b < 4; ++b)
-    for (int a = 0; a < 4; ++a) {
-      const double c = C(i - 1 + a, j - 1 + b);
-      v += c * bx[a] * by[b];
-      vx += c * dbx[a] * by[b];
-      vy += c * bx[a] * dby[b];
-      vxx += c * ddbx[a] * by[b];
-      vxy += c * dbx[a] * dby[b];
-      vyy += c * bx[a] * ddby[b];
-    }
+  const BicubicPatch pt =
+      EvaluateBicubicPatch(&c_[static_cast<size_t>(j - 1) * nx_ + (i - 1)], nx_, fx - i, fy - j);
+  const double v = pt.v, vx = pt.vx, vy = pt.vy, vxx = pt.vxx, vxy = pt.vxy, vyy = pt.vyy;
   if (h) *h = v;
   if (g) *g = Eigen::Vector2d(vx, vy) / res_;
   if (H) *H << vxx / (res_ * res_), vxy / (res_ * res_), vxy / (res_ * res_), vyy / (res_ * res_);

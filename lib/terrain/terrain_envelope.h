@@ -31,7 +31,6 @@ class EnvelopeTerrain : public Terrain {
  private:
   /// Value, gradient and Hessian at (x, y); false outside the spline's domain.
   bool Eval(double x, double y, double* h, Eigen::Vector2d* g, Eigen::Matrix2d* H) const;
-  double C(int i, int j) const { return c_[static_cast<size_t>(j) * nx_ + i]; }
 
   const Terrain& base_;
   Eigen::Vector2d origin_;  ///< world xy of control point (0, 0)
