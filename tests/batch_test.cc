@@ -17,6 +17,7 @@
 #include "batch/summary_table.h"
 #include "output/writers.h"
 #include "verify/verify.h"
+#include "test_files.h"
 
 #ifndef TOWR_SOURCE_DIR
 #error "TOWR_SOURCE_DIR must be set by tests/CMakeLists.txt"
@@ -26,19 +27,12 @@ namespace towr {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ReadAll;
+using testing::WriteAll;
 
 const fs::path kSource(TOWR_SOURCE_DIR);
 
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
-void WriteAll(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
 
 BatchRow SampleRow() {
   BatchRow r;

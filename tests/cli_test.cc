@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include "test_files.h"
 
 #ifndef TOWR_CLI_PATH
 #error "TOWR_CLI_PATH must point at the towr-cli binary (set by tests/CMakeLists.txt)"
@@ -17,6 +18,8 @@
 namespace {
 
 namespace fs = std::filesystem;
+using towr::testing::ReadAll;
+using towr::testing::WriteAll;
 
 struct CliRun {
   int exit_code = -1;
@@ -24,16 +27,7 @@ struct CliRun {
   std::string err;  ///< stderr
 };
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
 
 class CliTest : public ::testing::Test {
  protected:
@@ -131,7 +125,7 @@ TEST_F(CliTest, ListTablesAreCaseInsensitive) {
 TEST_F(CliTest, ListUnknownTableExits2) { EXPECT_EQ(Run("list pets").exit_code, 2); }
 
 TEST_F(CliTest, ValidateGoodProblemPrintsSummary) {
-  WriteText(dir_ / "ok.yaml", "name: cli_ok\nrobot: anymal\nterrain: flat\nduration: 2.0\n");
+  WriteAll(dir_ / "ok.yaml", "name: cli_ok\nrobot: anymal\nterrain: flat\nduration: 2.0\n");
   const CliRun r = Run("validate '" + (dir_ / "ok.yaml").string() + "' --set duration=3");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_CONTAINS(r.out, "ok: cli_ok (srbd_phase, robot anymal with 4 feet, terrain flat, T = 3 s)");
@@ -139,7 +133,7 @@ TEST_F(CliTest, ValidateGoodProblemPrintsSummary) {
 
 TEST_F(CliTest, ValidateUnknownKeyExits2WithLocation) {
   const fs::path file = dir_ / "bad.yaml";
-  WriteText(file, "robot: anymal\nduraton: 3.0\n");
+  WriteAll(file, "robot: anymal\nduraton: 3.0\n");
   const CliRun r = Run("validate '" + file.string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_CONTAINS(r.err, "error: " + file.string() + ":2:1:");
@@ -147,14 +141,14 @@ TEST_F(CliTest, ValidateUnknownKeyExits2WithLocation) {
 }
 
 TEST_F(CliTest, ValidateBadOverrideExits2WithLocation) {
-  WriteText(dir_ / "ok.yaml", "robot: anymal\n");
+  WriteAll(dir_ / "ok.yaml", "robot: anymal\n");
   const CliRun r = Run("validate '" + (dir_ / "ok.yaml").string() + "' --set duration=-1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_CONTAINS(r.err, "--set:1:");
 }
 
 TEST_F(CliTest, ValidateRejectsWhatSolveCannotDo) {
-  WriteText(dir_ / "ok.yaml", "robot: anymal\n");
+  WriteAll(dir_ / "ok.yaml", "robot: anymal\n");
   // zmp_vertex cannot plan a flight phase (the LIPM needs a support at every instant).
   const CliRun zmp = Run("validate '" + (dir_ / "ok.yaml").string() +
                          "' --set formulation=zmp_vertex --set gait.pattern=bound");
@@ -172,7 +166,7 @@ TEST_F(CliTest, ValidateMissingFileExits2) {
 }
 
 TEST_F(CliTest, SolveBadProblemExits2AndWritesNothing) {
-  WriteText(dir_ / "bad.yaml", "robot: anymal\nduraton: 3.0\n");
+  WriteAll(dir_ / "bad.yaml", "robot: anymal\nduraton: 3.0\n");
   const fs::path out = dir_ / "result";
   const CliRun r = Run("solve '" + (dir_ / "bad.yaml").string() + "' -q -o '" + out.string() + "'");
   EXPECT_EQ(r.exit_code, 2);
@@ -188,12 +182,12 @@ TEST_F(CliTest, VerifyMissingDirectoryExits2) {
 TEST_F(CliTest, VerifyMissingOrMalformedFilesExit2) {
   const fs::path result = dir_ / "result";
   fs::create_directories(result);
-  WriteText(result / "problem.yaml", "robot: monoped\nterrain: flat\n");
+  WriteAll(result / "problem.yaml", "robot: monoped\nterrain: flat\n");
   const CliRun missing = Run("verify '" + result.string() + "'");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_CONTAINS(missing.err, "trajectory.csv");
 
-  WriteText(result / "trajectory.csv", "t,base_x\n0,not_a_number\n");
+  WriteAll(result / "trajectory.csv", "t,base_x\n0,not_a_number\n");
   const CliRun malformed = Run("verify '" + result.string() + "'");
   EXPECT_EQ(malformed.exit_code, 2);
   EXPECT_CONTAINS(malformed.err, "trajectory.csv");

@@ -13,6 +13,7 @@
 
 #include "compare/compare.h"
 #include "problem/input_error.h"
+#include "test_files.h"
 
 #ifndef TOWR_SOURCE_DIR
 #error "TOWR_SOURCE_DIR must be set by tests/CMakeLists.txt"
@@ -22,19 +23,12 @@ namespace towr {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ReadAll;
+using testing::WriteAll;
 
 const fs::path kGolden = fs::path(TOWR_SOURCE_DIR) / "tests" / "golden" / "hopper_flat";
 
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
-void WriteAll(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
-}
 
 /// Replaces field `col` (0-based) of line `line` (1-based) of a CSV file.
 std::string EditField(const fs::path& file, int line, int col, const std::string& value) {

@@ -22,6 +22,7 @@
 #include "nlp/solver.h"
 #include "planner/formulation_plans.h"
 #include "planner/planner.h"
+#include "test_files.h"
 
 #ifndef TOWR_CLI_PATH
 #error "TOWR_CLI_PATH must point at the towr-cli binary (set by tests/CMakeLists.txt)"
@@ -34,14 +35,9 @@ namespace towr {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ReadAll;
 using Clock = std::chrono::steady_clock;
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void ReplaceAll(std::string* s, const std::string& from, const std::string& to) {
   for (size_t at = s->find(from); at != std::string::npos; at = s->find(from, at + to.size())) {

@@ -17,11 +17,13 @@
 #include "output/trajectory.h"
 #include "output/writers.h"
 #include "verify/verify.h"
+#include "test_files.h"
 
 namespace towr {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ReadAll;
 
 /// A fresh, empty directory per test, removed at the end of the test.
 class ScopedTestDir {
@@ -43,12 +45,6 @@ class ScopedTestDir {
   fs::path path_;
 };
 
-std::string ReadAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// A trajectory whose numbers exercise the formatting (fractions, tiny, large, negative).
 Trajectory MakeTrajectory(bool with_cop) {
