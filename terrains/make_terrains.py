@@ -211,27 +211,19 @@ def main():
                        "long-wave undulation (16-bit PNG, " + size + ").",
                        "rough.png", z_scale, lo)
 
-    write_csv(os.path.join(args.out, "stones.csv"), stones(),
-              "Stepping stones (terrains/make_terrains.py): " + size + ".\n"
-              "Row j is y = y0 + j res, column i is x = x0 + i res; heights [m].")
-    write_terrain_yaml(os.path.join(args.out, "stones.yaml"),
-                       "Stepping stones with rounded rims, 6 cm above their bed, in two lanes\n"
-                       "(CSV, " + size + ").", "stones.csv")
-
-    write_csv(os.path.join(args.out, "ledge.csv"), ledge(),
-              "Ledge (terrains/make_terrains.py): " + size + ".\n"
-              "Row j is y = y0 + j res, column i is x = x0 + i res; heights [m].")
-    write_terrain_yaml(os.path.join(args.out, "ledge.yaml"),
-                       "A 12 cm ledge with a rounded, wavy edge and 1 cm roughness\n"
-                       "(CSV, " + size + ").", "ledge.csv")
-
-    write_csv(os.path.join(args.out, "hills.csv"), hills(),
-              "Hills (terrains/make_terrains.py): " + size + ".\n"
-              "Row j is y = y0 + j res, column i is x = x0 + i res; heights [m].")
-    write_terrain_yaml(os.path.join(args.out, "hills.yaml"),
-                       "A 25 cm hill across the path with a 4 % cross slope and low swells\n"
-                       "(CSV, " + size + ").", "hills.csv")
-
+    csv_maps = [
+        ("stones", "Stepping stones", stones,
+         "Stepping stones with rounded rims, 6 cm above their bed, in two lanes"),
+        ("ledge", "Ledge", ledge, "A 12 cm ledge with a rounded, wavy edge and 1 cm roughness"),
+        ("hills", "Hills", hills,
+         "A 25 cm hill across the path with a 4 % cross slope and low swells"),
+    ]
+    for name, title, make, description in csv_maps:
+        write_csv(os.path.join(args.out, name + ".csv"), make(),
+                  title + " (terrains/make_terrains.py): " + size + ".\n"
+                  "Row j is y = y0 + j res, column i is x = x0 + i res; heights [m].")
+        write_terrain_yaml(os.path.join(args.out, name + ".yaml"),
+                           description + "\n(CSV, " + size + ").", name + ".csv")
 
 if __name__ == "__main__":
     main()
