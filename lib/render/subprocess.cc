@@ -36,17 +36,36 @@ std::string FindProgram(const std::string& name) {
   return "";
 }
 
-ProgramResult RunProgram(const std::vector<std::string>& argv) {
-  ProgramResult result;
+namespace {
+
+/// argv[0] resolved through PATH; "" with `error` set when there is none.
+std::string ResolveProgram(const std::vector<std::string>& argv, std::string& error) {
   if (argv.empty()) {
-    result.output = "no program given";
-    return result;
+    error = "no program given";
+    return "";
   }
   const std::string program = FindProgram(argv[0]);
-  if (program.empty()) {
-    result.output = "'" + argv[0] + "' not found in PATH";
-    return result;
-  }
+  if (program.empty()) error = "'" + argv[0] + "' not found in PATH";
+  return program;
+}
+
+/// posix_spawn of `program` with `argv` and the file actions (destroyed here): 0 or an errno.
+int Spawn(const std::string& program, const std::vector<std::string>& argv,
+          posix_spawn_file_actions_t& actions, pid_t& pid) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc;
+}
+
+}  // namespace
+
+ProgramResult RunProgram(const std::vector<std::string>& argv) {
+  ProgramResult result;
+  const std::string program = ResolveProgram(argv, result.output);
+  if (program.empty()) return result;
   int fds[2];
   if (pipe(fds) != 0) {
     result.output = std::string("pipe: ") + std::strerror(errno);
@@ -59,12 +78,8 @@ ProgramResult RunProgram(const std::vector<std::string>& argv) {
   posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
   posix_spawn_file_actions_addclose(&actions, fds[0]);
   posix_spawn_file_actions_addclose(&actions, fds[1]);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int rc = Spawn(program, argv, actions, pid);
   close(fds[1]);
   if (rc != 0) {
     close(fds[0]);
@@ -90,15 +105,8 @@ ProgramResult RunProgram(const std::vector<std::string>& argv) {
 }
 
 ProgramInput::ProgramInput(const std::vector<std::string>& argv) {
-  if (argv.empty()) {
-    error_ = "no program given";
-    return;
-  }
-  const std::string program = FindProgram(argv[0]);
-  if (program.empty()) {
-    error_ = "'" + argv[0] + "' not found in PATH";
-    return;
-  }
+  const std::string program = ResolveProgram(argv, error_);
+  if (program.empty()) return;
   char name[] = "/tmp/towr_cli_child_XXXXXX";
   const int out_fd = mkstemp(name);
   if (out_fd < 0) {
@@ -119,12 +127,8 @@ ProgramInput::ProgramInput(const std::vector<std::string>& argv) {
   posix_spawn_file_actions_adddup2(&actions, sv[1], 0);
   posix_spawn_file_actions_adddup2(&actions, out_fd, 1);
   posix_spawn_file_actions_adddup2(&actions, out_fd, 2);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int rc = Spawn(program, argv, actions, pid);
   close(sv[1]);
   close(out_fd);
   if (rc != 0) {
