@@ -101,12 +101,9 @@ void Nlp::JacobianValues(const Eigen::VectorXd& x, double* values) const {
 }
 
 double Nlp::MaxViolation(const Eigen::VectorXd& x) const {
-  Eigen::VectorXd g(n_rows_), lo, hi, xl, xu;
-  Constraints(x, g);
-  ConstraintBounds(lo, hi);
+  Eigen::VectorXd xl, xu;
   VariableBounds(xl, xu);
-  double v = 0;
-  for (int i = 0; i < n_rows_; ++i) v = std::max({v, lo[i] - g[i], g[i] - hi[i]});
+  double v = MostViolatedRow(x).violation;
   for (int i = 0; i < n_vars_; ++i) v = std::max({v, xl[i] - x[i], x[i] - xu[i]});
   return v;
 }
@@ -116,16 +113,22 @@ Nlp::WorstRow Nlp::MostViolatedRow(const Eigen::VectorXd& x) const {
   Constraints(x, g);
   ConstraintBounds(lo, hi);
   WorstRow worst;
+  size_t worst_set = 0;
+  int worst_row = -1;
   for (size_t c = 0; c < constraints_.size(); ++c) {
     for (int r = 0; r < constraints_[c]->rows(); ++r) {
       const int i = row_offsets_[c] + r;
       const double v = std::max(lo[i] - g[i], g[i] - hi[i]);
       if (v > worst.violation) {
         worst.violation = v;
-        worst.set = constraints_[c]->name();
-        worst.label = constraints_[c]->RowLabel(r);
+        worst_set = c;
+        worst_row = r;
       }
     }
+  }
+  if (worst_row >= 0) {
+    worst.set = constraints_[worst_set]->name();
+    worst.label = constraints_[worst_set]->RowLabel(worst_row);
   }
   return worst;
 }
