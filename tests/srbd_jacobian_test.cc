@@ -36,11 +36,15 @@ Eigen::VectorXd RandomPoint(const Nlp& nlp, unsigned seed) {
   return x;
 }
 
-/// Every optional constraint set on, so all of them are checked.
-const SrbdPhaseFormulation::Options kAllConstraints{/*swing_clearance=*/true,
-                                                    /*swing_shape=*/true,
-                                                    /*swing_envelope=*/true,
-                                                    /*swing_ends=*/true};
+/// Every optional constraint set on, so all of them are checked, including the rows the
+/// planner's check rounds add (extra range-of-motion instants, banded dynamics rows).
+SrbdPhaseFormulation::Options AllConstraints() {
+  SrbdPhaseFormulation::Options o;
+  o.swing_clearance = o.swing_shape = o.swing_envelope = o.swing_ends = true;
+  o.extra_range_of_motion = {{0.37, 0}, {1.13, 0}};
+  o.extra_dynamics = {0.0125, 0.8125, 1.5875};
+  return o;
+}
 
 class SrbdJacobianTest : public ::testing::TestWithParam<Case> {};
 
@@ -51,7 +55,7 @@ struct TaskSetup {
                                      c.robot == "monoped" ? "hop" : "walk", 2, c.timing)),
         terrain(MakeTerrain(problem.terrain)),
         formulation(std::make_unique<SrbdPhaseFormulation>(problem, *terrain, problem.gait.phases,
-                                                           kAllConstraints)) {}
+                                                           AllConstraints())) {}
   Problem problem;
   std::unique_ptr<Terrain> terrain;
   std::unique_ptr<SrbdPhaseFormulation> formulation;
@@ -63,7 +67,7 @@ TEST(SrbdJacobianCoverage, AllOptionalConstraintSetsAreChecked) {
   for (const auto& c : setup.formulation->nlp().constraints()) names.push_back(c->name());
   for (const char* n : {"dynamics", "base_acceleration_continuity", "range_of_motion", "terrain",
                         "swing_clearance", "swing_ends", "force", "swing", "phase_durations",
-                        "swing_range_of_motion"})
+                        "swing_range_of_motion", "dynamics_between"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 

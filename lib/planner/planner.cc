@@ -3,8 +3,10 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "formulations/srbd_phase/srbd_constraints.h"
 #include "formulations/srbd_phase/srbd_phase.h"
 #include "planner/formulation_plans.h"
+#include "verify/verify.h"
 #include "problem/input_error.h"
 #include "version.h"
 
@@ -12,6 +14,9 @@ namespace towr {
 
 namespace {
 constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC §10)
+constexpr int kRomRounds = 2;         // range-of-motion re-solves at most
+constexpr double kRomCheckDt = 0.005;  // [s] grid on which they look for excursions
+constexpr double kRomCutTol = 0.01;    // [m] excursions that get a row
 
 /// What a solver status that is not a success means, in a few words ("" if nothing to add).
 std::string ExplainStatus(const std::string& status) {
@@ -143,6 +148,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   relaxed_options.swing_clearance = false;
   SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);
   const SolverResult first = solve(relaxed.nlp());
+  if (getenv("TOWR_DBG")) fprintf(stderr, "stage 1: %s %d it\n", first.status.c_str(), first.iterations);
   // Default options: no swing envelope and no swing-ends rows yet; measured, neither makes
   // the benchmark set better as a whole (docs/formulation-srbd-phase.md).
   // swing_clearance.enabled: auto = on unless the terrain is flat (a swing over flat ground
@@ -153,7 +159,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       mode == SwingClearanceConfig::Mode::kOn ||
       (mode == SwingClearanceConfig::Mode::kAuto && p.terrain.type != TerrainType::kFlat);
   SrbdPhaseFormulation full(p, *terrain, schedule, full_options);
-  full.nlp().SetInitialGuess(first.x);
+  full.nlp().SetInitialGuess(getenv("TOWR_REG2") ? full.BoundFootholds(first.x) : first.x);
   result.solver = first;
   // Stage 2 runs unless stage 1 already clears the terrain, or used up the time budget (a
   // solve must end within max_cpu_time).
@@ -174,8 +180,60 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     // Out of time with swings still in the ground: not a solution of the full problem.
     if (result.solver.max_violation > opt.constr_viol_tol) result.solver.converged = false;
   }
-  FinishPlan(result, full.nlp(), *terrain,
-             [&](const Eigen::VectorXd& x, double dt) { return full.Sample(x, dt); });
+  // Range-of-motion rounds: a converged plan that leaves a foot's box between the rows by
+  // more than the check allows (with optimized timing a swing can move away from the swing
+  // samples, which sit at the initial schedule) is solved again from itself with rows added
+  // where it left the box. At most kRomRounds, within the time budget; a round that does not
+  // converge is dropped.
+  SrbdPhaseFormulation* final_formulation = &full;
+  std::vector<std::unique_ptr<SrbdPhaseFormulation>> rounds;
+  SrbdPhaseFormulation::Options round_options = full_options;
+  for (int round = 0; round < kRomRounds && result.solver.converged; ++round) {
+    const VerifyReport check =
+        Verify(p, *terrain, final_formulation->Sample(result.solver.x, kVerifyDt));
+    if (check.passed) break;
+    double excess = 0;
+    auto cuts = RangeOfMotionExcess(final_formulation->model(), result.solver.x, kRomCheckDt,
+                                    kRomCutTol, &excess);
+    if (excess <= p.verify.range_of_motion) cuts.clear();
+    std::vector<double> dyn_cuts;
+    if (check.lin_residual_rms > p.verify.lin_residual_rms ||
+        check.ang_residual_rms > p.verify.ang_residual_rms)
+      dyn_cuts = DynamicsExcess(final_formulation->model(), result.solver.x,
+                                TimeGrid(p.duration, p.discretization.dt_dynamics),
+                                p.verify.lin_residual_rms, p.verify.ang_residual_rms);
+    if (cuts.empty() && dyn_cuts.empty()) break;
+    const double cpu_left = p.solver.max_cpu_time - result.solver.cpu_time_s;
+    const int iter_left = p.solver.max_iter - result.solver.iterations;
+    if (cpu_left < 1.0 || iter_left < 1) break;
+    round_options.extra_range_of_motion.insert(round_options.extra_range_of_motion.end(),
+                                               cuts.begin(), cuts.end());
+    round_options.extra_dynamics.insert(round_options.extra_dynamics.end(), dyn_cuts.begin(),
+                                        dyn_cuts.end());
+    rounds.push_back(std::make_unique<SrbdPhaseFormulation>(p, *terrain, schedule, round_options));
+    SrbdPhaseFormulation& next = *rounds.back();
+    next.nlp().SetInitialGuess(result.solver.x);
+    opt.max_cpu_time = cpu_left;
+    opt.max_iter = iter_left;
+    SolverResult r = solve(next.nlp());
+    if (getenv("TOWR_DBG")) fprintf(stderr, "rom round %d: excess %.3f, %zu cuts, %zu dyn cuts, %s %d it\n", round, excess, cuts.size(), dyn_cuts.size(), r.status.c_str(), r.iterations);
+    r.iterations += result.solver.iterations;
+    r.solve_time_s += result.solver.solve_time_s;
+    r.cpu_time_s += result.solver.cpu_time_s;
+    r.eval_time_s += result.solver.eval_time_s;
+    if (!r.converged) {
+      result.solver.iterations = r.iterations;  // the time spent counts
+      result.solver.solve_time_s = r.solve_time_s;
+      result.solver.cpu_time_s = r.cpu_time_s;
+      result.solver.eval_time_s = r.eval_time_s;
+      break;
+    }
+    result.solver = r;
+    final_formulation = &next;
+  }
+  FinishPlan(result, final_formulation->nlp(), *terrain, [&](const Eigen::VectorXd& x, double dt) {
+    return final_formulation->Sample(x, dt);
+  });
   return result;
 }
 

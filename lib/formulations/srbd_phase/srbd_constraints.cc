@@ -26,8 +26,12 @@ using Mat3 = Eigen::Matrix3d;
 // ---------------------------------------------------------------------------------------
 class DynamicsConstraint : public ConstraintSet {
  public:
-  DynamicsConstraint(const SrbdModel& m, std::vector<double> times)
-      : ConstraintSet("dynamics", 6 * static_cast<int>(times.size())), m_(m), times_(times) {
+  /// |residual| <= band per row (0: equality).
+  DynamicsConstraint(const SrbdModel& m, std::vector<double> times,
+                     Eigen::Matrix<double, 6, 1> band = Eigen::Matrix<double, 6, 1>::Zero(),
+                     std::string name = "dynamics")
+      : ConstraintSet(std::move(name), 6 * static_cast<int>(times.size())),
+        m_(m), times_(times), band_(band) {
     for (double t : times_) {
       pat_lin_.push_back(m_.base_lin.PossibleNodes(t));
       pat_ang_.push_back(m_.base_ang.PossibleNodes(t));
@@ -42,8 +46,10 @@ class DynamicsConstraint : public ConstraintSet {
   }
 
   void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
-    lo.setZero();
-    hi.setZero();
+    for (size_t k = 0; k < times_.size(); ++k) {
+      lo.segment<6>(6 * k) = -band_;
+      hi.segment<6>(6 * k) = band_;
+    }
   }
 
   std::string RowLabel(int row) const override {
@@ -171,6 +177,7 @@ class DynamicsConstraint : public ConstraintSet {
 
   const SrbdModel& m_;
   std::vector<double> times_;
+  Eigen::Matrix<double, 6, 1> band_;
   std::vector<std::vector<int>> pat_lin_, pat_ang_;
   std::vector<std::vector<std::vector<int>>> pat_motion_, pat_force_;
 };
@@ -784,6 +791,14 @@ std::unique_ptr<ConstraintSet> MakeDynamicsConstraint(const SrbdModel& m,
                                                       const std::vector<double>& times) {
   return std::make_unique<DynamicsConstraint>(m, times);
 }
+std::unique_ptr<ConstraintSet> MakeDynamicsBandConstraint(const SrbdModel& m,
+                                                          const std::vector<double>& times,
+                                                          double lin_band, double ang_band) {
+  Eigen::Matrix<double, 6, 1> band;
+  band.head<3>().setConstant(lin_band);
+  band.tail<3>() = ang_band * m.robot.inertia_B.diagonal();
+  return std::make_unique<DynamicsConstraint>(m, times, band, "dynamics_between");
+}
 std::unique_ptr<ConstraintSet> MakeBaseAccelerationContinuity(const SrbdModel& m) {
   return std::make_unique<BaseAccelerationContinuity>(m);
 }
@@ -795,8 +810,10 @@ std::unique_ptr<ConstraintSet> MakeRangeOfMotionConstraint(const SrbdModel& m,
   return std::make_unique<RangeOfMotionConstraint>(m, "range_of_motion", std::move(instants));
 }
 
-std::unique_ptr<ConstraintSet> MakeSwingRangeOfMotionConstraint(const SrbdModel& m, int samples) {
+std::unique_ptr<ConstraintSet> MakeSwingRangeOfMotionConstraint(
+    const SrbdModel& m, int samples, const std::vector<std::pair<double, int>>& extra) {
   std::vector<RomInstant> instants;
+  for (const auto& [t, foot] : extra) instants.push_back({t, foot});
   for (int i = 0; i < m.num_feet(); ++i) {
     const PhaseSpline& spline = m.motion[i];
     const auto& durations = m.schedule[i].durations;
@@ -814,6 +831,75 @@ std::unique_ptr<ConstraintSet> MakeSwingRangeOfMotionConstraint(const SrbdModel&
   return std::make_unique<RangeOfMotionConstraint>(m, "swing_range_of_motion",
                                                    std::move(instants));
 }
+std::vector<std::pair<double, int>> RangeOfMotionExcess(const SrbdModel& m,
+                                                        const Eigen::VectorXd& x, double dt,
+                                                        double tol, double* max_excess) {
+  const int n = static_cast<int>(std::floor(m.horizon / dt + 1e-9)) + 1;
+  std::vector<RomInstant> instants;
+  for (int i = 0; i < m.num_feet(); ++i)
+    for (int k = 0; k < n; ++k) instants.push_back({std::min(k * dt, m.horizon), i});
+  const RangeOfMotionConstraint rom(m, "range_of_motion", instants);
+  Eigen::VectorXd g(rom.rows()), lo(rom.rows()), hi(rom.rows());
+  rom.Evaluate(x, g);
+  rom.Bounds(lo, hi);
+  const Eigen::VectorXd row_excess = (lo - g).cwiseMax(g - hi);
+  std::vector<std::pair<double, int>> cuts;
+  *max_excess = 0;
+  for (int i = 0; i < m.num_feet(); ++i) {
+    int best = -1;  // grid index of the largest excess in the current run
+    double best_excess = 0;
+    for (int k = 0; k <= n; ++k) {
+      double e = -1;
+      if (k < n) {
+        const int r = 3 * (i * n + k);
+        e = row_excess.segment<3>(r).maxCoeff();
+        *max_excess = std::max(*max_excess, e);
+      }
+      if (e > tol) {
+        if (best < 0 || e > best_excess) best = k, best_excess = e;
+      } else if (best >= 0) {
+        cuts.emplace_back(instants[i * n + best].t, i);
+        best = -1;
+      }
+    }
+  }
+  return cuts;
+}
+
+std::vector<double> TimeGrid(double horizon, double dt) {
+  std::vector<double> t;
+  const int n = static_cast<int>(std::floor(horizon / dt + 1e-9));
+  for (int k = 0; k <= n; ++k) t.push_back(k * dt);
+  if (horizon - t.back() > 1e-9) t.push_back(horizon);
+  return t;
+}
+
+std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
+                                   const std::vector<double>& times, double lin_limit,
+                                   double ang_limit) {
+  constexpr int kInner = 5;
+  std::vector<double> probe;
+  for (size_t k = 0; k + 1 < times.size(); ++k)
+    for (int j = 1; j <= kInner; ++j)
+      probe.push_back(times[k] + (times[k + 1] - times[k]) * j / (kInner + 1));
+  const DynamicsConstraint dyn(m, probe);
+  Eigen::VectorXd g(dyn.rows());
+  dyn.Evaluate(x, g);
+  const Mat3 inv_inertia = m.robot.inertia_B.inverse();
+  std::vector<double> cuts;
+  for (size_t k = 0; k + 1 < times.size(); ++k) {
+    double lin = 0, ang = 0;
+    for (int j = 0; j < kInner; ++j) {
+      const int r = 6 * static_cast<int>(k * kInner + j);
+      lin += g.segment<3>(r).squaredNorm() / kInner;
+      ang += (inv_inertia * g.segment<3>(r + 3)).squaredNorm() / kInner;
+    }
+    if (std::sqrt(lin) > lin_limit || std::sqrt(ang) > ang_limit)
+      cuts.push_back(0.5 * (times[k] + times[k + 1]));
+  }
+  return cuts;
+}
+
 std::unique_ptr<ConstraintSet> MakeTerrainConstraint(const SrbdModel& m) {
   return std::make_unique<TerrainConstraint>(m);
 }

@@ -7,12 +7,21 @@
 
 namespace towr {
 
+/// 0, dt, 2 dt, ... and the horizon T (if it is not on the grid) [s].
+std::vector<double> TimeGrid(double horizon, double dt);
+
 /// Single-rigid-body dynamics (thesis 5.2) at times t_k = k dt_dynamics (and T):
 ///   g_lin = r'' + g e_z - sum f_i / m                          = 0   [m/s^2]
 ///   g_ang = I_W w' + w x (I_W w) - sum (p_i - r) x f_i         = 0   [N m]
 /// with I_W = R I_B R^T, w = M(e) e', w' = M e'' + M' e' (math/euler_zyx.h).
 std::unique_ptr<ConstraintSet> MakeDynamicsConstraint(const SrbdModel& m,
                                                       const std::vector<double>& times);
+
+/// The same residual at `times` between the rows above, kept within a band:
+/// |g_lin| <= lin_band [m/s^2] and |g_ang,k| <= ang_band I_kk [N m] (I the body inertia).
+std::unique_ptr<ConstraintSet> MakeDynamicsBandConstraint(const SrbdModel& m,
+                                                          const std::vector<double>& times,
+                                                          double lin_band, double ang_band);
 
 /// Base linear and angular acceleration continuous at the base polynomial junctions [m/s^2].
 std::unique_ptr<ConstraintSet> MakeBaseAccelerationContinuity(const SrbdModel& m);
@@ -24,7 +33,25 @@ std::unique_ptr<ConstraintSet> MakeRangeOfMotionConstraint(const SrbdModel& m,
 /// piece and at the inner swing nodes, at the times of the initial schedule (exact with fixed
 /// timing; with optimized timing the samples stay where the swings were planned first). The
 /// uniform grid alone lets a swing loop far out of its box between two instants.
-std::unique_ptr<ConstraintSet> MakeSwingRangeOfMotionConstraint(const SrbdModel& m, int samples);
+/// `extra` adds instants (t [s], foot) for one foot each, e.g. where a solved plan left its
+/// box between the samples (RangeOfMotionExcess).
+std::unique_ptr<ConstraintSet> MakeSwingRangeOfMotionConstraint(
+    const SrbdModel& m, int samples, const std::vector<std::pair<double, int>>& extra = {});
+
+/// Where the plan x leaves a foot's range-of-motion box by more than `tol` [m] on a grid of
+/// spacing dt [s]: for each foot, the time of the largest excess of every run of grid times
+/// above `tol`, with the largest excess found anywhere in `max_excess` [m].
+std::vector<std::pair<double, int>> RangeOfMotionExcess(const SrbdModel& m,
+                                                        const Eigen::VectorXd& x, double dt,
+                                                        double tol, double* max_excess);
+
+/// Where the plan x violates the dynamics most between the rows: for every interval
+/// [t_k, t_k+1] of `times`, the RMS of the residual at 5 inner points, linear [m/s^2] and
+/// angular (torque residual through the body inertia, [rad/s^2]); returns the mid-point of
+/// each interval whose RMS exceeds `lin_limit` or `ang_limit`.
+std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
+                                   const std::vector<double>& times, double lin_limit,
+                                   double ang_limit);
 
 /// Foot height on the terrain in stance (5.7): p_z - h(p_x, p_y) = 0 for every stance node,
 /// and >= 0 for every swing node [m].

@@ -14,14 +14,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 using Vec3 = Eigen::Vector3d;
 
-std::vector<double> Grid(double horizon, double dt) {
-  std::vector<double> t;
-  const int n = static_cast<int>(std::floor(horizon / dt + 1e-9));
-  for (int k = 0; k <= n; ++k) t.push_back(k * dt);
-  if (horizon - t.back() > 1e-9) t.push_back(horizon);
-  return t;
-}
-
 /// Initial guess for the base pose at time t. The xy position and the yaw follow the straight
 /// line from start to goal. Under each nominal foot position the ground level is estimated as
 /// the highest terrain point in 80 % of the foot's range-of-motion box, not lower than the
@@ -399,11 +391,16 @@ void SrbdPhaseFormulation::AddVariables() {
 void SrbdPhaseFormulation::AddConstraints() {
   const SrbdModel& m = *model_;
   const Discretization& disc = problem_.discretization;
-  nlp_.AddConstraint(MakeDynamicsConstraint(m, Grid(m.horizon, disc.dt_dynamics)));
+  nlp_.AddConstraint(MakeDynamicsConstraint(m, TimeGrid(m.horizon, disc.dt_dynamics)));
   if (m.base_lin.segments().size() > 1) nlp_.AddConstraint(MakeBaseAccelerationContinuity(m));
-  nlp_.AddConstraint(MakeRangeOfMotionConstraint(m, Grid(m.horizon, disc.dt_range_of_motion)));
+  if (!options_.extra_dynamics.empty())
+    nlp_.AddConstraint(MakeDynamicsBandConstraint(m, options_.extra_dynamics,
+                                                  options_.dynamics_band[0],
+                                                  options_.dynamics_band[1]));
+  nlp_.AddConstraint(MakeRangeOfMotionConstraint(m, TimeGrid(m.horizon, disc.dt_range_of_motion)));
   if (options_.swing_range_of_motion)
-    nlp_.AddConstraint(MakeSwingRangeOfMotionConstraint(m, problem_.swing_clearance.samples));
+    nlp_.AddConstraint(MakeSwingRangeOfMotionConstraint(m, problem_.swing_clearance.samples,
+                                                        options_.extra_range_of_motion));
   nlp_.AddConstraint(MakeTerrainConstraint(m));
   if (options_.swing_clearance) {
     nlp_.AddConstraint(MakeSwingClearanceConstraint(m, problem_.swing_clearance.samples,
