@@ -14,8 +14,8 @@ namespace towr {
 
 namespace {
 constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC §10)
-constexpr int kRomRounds = 2;         // range-of-motion re-solves at most
-constexpr double kRomCheckDt = 0.005;  // [s] grid on which they look for excursions
+constexpr int kCheckRounds = 2;        // re-solves after a failed physics check, at most
+constexpr double kRomCheckDt = 0.005;  // [s] grid on which they look for box excursions
 constexpr double kRomCutTol = 0.01;    // [m] excursions that get a row
 
 /// What a solver status that is not a success means, in a few words ("" if nothing to add).
@@ -148,7 +148,6 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   relaxed_options.swing_clearance = false;
   SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);
   const SolverResult first = solve(relaxed.nlp());
-  if (getenv("TOWR_DBG")) fprintf(stderr, "stage 1: %s %d it\n", first.status.c_str(), first.iterations);
   // Default options: no swing envelope and no swing-ends rows yet; measured, neither makes
   // the benchmark set better as a whole (docs/formulation-srbd-phase.md).
   // swing_clearance.enabled: auto = on unless the terrain is flat (a swing over flat ground
@@ -159,7 +158,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       mode == SwingClearanceConfig::Mode::kOn ||
       (mode == SwingClearanceConfig::Mode::kAuto && p.terrain.type != TerrainType::kFlat);
   SrbdPhaseFormulation full(p, *terrain, schedule, full_options);
-  full.nlp().SetInitialGuess(getenv("TOWR_REG2") ? full.BoundFootholds(first.x) : first.x);
+  full.nlp().SetInitialGuess(first.x);
   result.solver = first;
   // Stage 2 runs unless stage 1 already clears the terrain, or used up the time budget (a
   // solve must end within max_cpu_time).
@@ -180,15 +179,17 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     // Out of time with swings still in the ground: not a solution of the full problem.
     if (result.solver.max_violation > opt.constr_viol_tol) result.solver.converged = false;
   }
-  // Range-of-motion rounds: a converged plan that leaves a foot's box between the rows by
-  // more than the check allows (with optimized timing a swing can move away from the swing
-  // samples, which sit at the initial schedule) is solved again from itself with rows added
-  // where it left the box. At most kRomRounds, within the time budget; a round that does not
-  // converge is dropped.
+  // Check rounds: a converged plan that fails the independent check because a foot leaves
+  // its box between the rows (with optimized timing a swing can move away from the swing
+  // samples, which sit at the initial schedule) or because the dynamics residual between the
+  // rows is too large is solved again from itself, with range-of-motion rows where it left a
+  // box and banded dynamics rows in the base pieces whose residual is too large. At most
+  // kCheckRounds, within the time budget; a round that does not converge is dropped (the
+  // plan before it is reported, with its failed check).
   SrbdPhaseFormulation* final_formulation = &full;
   std::vector<std::unique_ptr<SrbdPhaseFormulation>> rounds;
   SrbdPhaseFormulation::Options round_options = full_options;
-  for (int round = 0; round < kRomRounds && result.solver.converged; ++round) {
+  for (int round = 0; round < kCheckRounds && result.solver.converged; ++round) {
     const VerifyReport check =
         Verify(p, *terrain, final_formulation->Sample(result.solver.x, kVerifyDt));
     if (check.passed) break;
@@ -216,7 +217,6 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     opt.max_cpu_time = cpu_left;
     opt.max_iter = iter_left;
     SolverResult r = solve(next.nlp());
-    if (getenv("TOWR_DBG")) fprintf(stderr, "rom round %d: excess %.3f, %zu cuts, %zu dyn cuts, %s %d it\n", round, excess, cuts.size(), dyn_cuts.size(), r.status.c_str(), r.iterations);
     r.iterations += result.solver.iterations;
     r.solve_time_s += result.solver.solve_time_s;
     r.cpu_time_s += result.solver.cpu_time_s;
