@@ -52,8 +52,26 @@ TEST(RangeOfMotionExcess, FindsAFootholdMovedOutOfTheBox) {
     EXPECT_GE(t, t0);
     EXPECT_LE(t, t1);
   }
-  // One run of excess above 1 cm: one cut, at its largest excess (in the stance).
+  // One run of excess above 1 cm: one cut, at its largest excess.
   EXPECT_EQ(cuts.size(), 1u);
+}
+
+TEST(RangeOfMotionExcess, OneCutPerExcursion) {
+  StandingTask task;
+  const SrbdModel& m = task.formulation.model();
+  Eigen::VectorXd x = task.formulation.nlp().InitialGuess();
+  // Foot L's second stance 0.4 m forward, its third 0.4 m back: the swing between them
+  // passes through the box, so there are two separate excursions.
+  const int k = m.IsStance(0, 2) ? 2 : 3;
+  ASSERT_TRUE(m.IsStance(0, k + 2));
+  x[m.motion[0].nodes()[m.StanceNode(0, k)].pos_var] += 0.4;
+  x[m.motion[0].nodes()[m.StanceNode(0, k + 2)].pos_var] -= 0.4;
+  double excess = 0;
+  const auto cuts = RangeOfMotionExcess(m, x, 0.005, 0.01, &excess);
+  ASSERT_EQ(cuts.size(), 2u);
+  EXPECT_LT(cuts[0].first, cuts[1].first);
+  EXPECT_EQ(cuts[0].second, 0);
+  EXPECT_EQ(cuts[1].second, 0);
 }
 
 TEST(DynamicsExcess, CutsEveryPieceWhereTheResidualIsAboveTheLimit) {

@@ -1,5 +1,7 @@
 #include "planner/planner.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -14,9 +16,20 @@ namespace towr {
 
 namespace {
 constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC §10)
-constexpr int kCheckRounds = 2;        // re-solves after a failed physics check, at most
-constexpr double kRomCheckDt = 0.005;  // [s] grid on which they look for box excursions
-constexpr double kRomCutTol = 0.01;    // [m] excursions that get a row
+constexpr int kCheckRounds = 2;      // re-solves after a failed physics check, at most
+constexpr double kRomCutTol = 0.01;  // [m] box excursions that get a row
+
+/// Appends the values of `add` that are not within 1e-9 of one already in `to` (a round
+/// that fails where the previous one did must not get a second, identical row).
+template <class T, class Key>
+void AppendNew(std::vector<T>& to, const std::vector<T>& add, Key key) {
+  for (const T& a : add) {
+    const bool known = std::any_of(to.begin(), to.end(), [&](const T& b) {
+      return key(a).second == key(b).second && std::abs(key(a).first - key(b).first) < 1e-9;
+    });
+    if (!known) to.push_back(a);
+  }
+}
 
 /// What a solver status that is not a success means, in a few words ("" if nothing to add).
 std::string ExplainStatus(const std::string& status) {
@@ -183,18 +196,20 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // its box between the rows (with optimized timing a swing can move away from the swing
   // samples, which sit at the initial schedule) or because the dynamics residual between the
   // rows is too large is solved again from itself, with range-of-motion rows where it left a
-  // box and banded dynamics rows in the base pieces whose residual is too large. At most
-  // kCheckRounds, within the time budget; a round that does not converge is dropped (the
-  // plan before it is reported, with its failed check).
+  // box and banded dynamics rows in the intervals of the dynamics grid whose residual is too
+  // large. At most kCheckRounds, within the time budget; a round that does not converge is
+  // dropped (the plan before it is reported, with its failed check); a converged round is
+  // kept even if its plan still fails the check (the check then says why).
   SrbdPhaseFormulation* final_formulation = &full;
   std::vector<std::unique_ptr<SrbdPhaseFormulation>> rounds;
   SrbdPhaseFormulation::Options round_options = full_options;
-  for (int round = 0; round < kCheckRounds && result.solver.converged; ++round) {
+  for (int round = 0; round < kCheckRounds && result.solver.converged && !SolverStopRequested();
+       ++round) {
     const VerifyReport check =
         Verify(p, *terrain, final_formulation->Sample(result.solver.x, kVerifyDt));
     if (check.passed) break;
     double excess = 0;
-    auto cuts = RangeOfMotionExcess(final_formulation->model(), result.solver.x, kRomCheckDt,
+    auto cuts = RangeOfMotionExcess(final_formulation->model(), result.solver.x, kVerifyDt,
                                     kRomCutTol, &excess);
     if (excess <= p.verify.range_of_motion) cuts.clear();
     std::vector<double> dyn_cuts;
@@ -207,10 +222,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     const double cpu_left = p.solver.max_cpu_time - result.solver.cpu_time_s;
     const int iter_left = p.solver.max_iter - result.solver.iterations;
     if (cpu_left < 1.0 || iter_left < 1) break;
-    round_options.extra_range_of_motion.insert(round_options.extra_range_of_motion.end(),
-                                               cuts.begin(), cuts.end());
-    round_options.extra_dynamics.insert(round_options.extra_dynamics.end(), dyn_cuts.begin(),
-                                        dyn_cuts.end());
+    AppendNew(round_options.extra_range_of_motion, cuts, [](const auto& c) { return c; });
+    AppendNew(round_options.extra_dynamics, dyn_cuts,
+              [](double t) { return std::make_pair(t, 0); });
     rounds.push_back(std::make_unique<SrbdPhaseFormulation>(p, *terrain, schedule, round_options));
     SrbdPhaseFormulation& next = *rounds.back();
     next.nlp().SetInitialGuess(result.solver.x);
@@ -221,6 +235,11 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     r.solve_time_s += result.solver.solve_time_s;
     r.cpu_time_s += result.solver.cpu_time_s;
     r.eval_time_s += result.solver.eval_time_s;
+    if (r.status == kStatusInterrupted) {  // reported as such, with the round's iterate
+      result.solver = r;
+      final_formulation = &next;
+      break;
+    }
     if (!r.converged) {
       result.solver.iterations = r.iterations;  // the time spent counts
       result.solver.solve_time_s = r.solve_time_s;

@@ -831,13 +831,22 @@ std::unique_ptr<ConstraintSet> MakeSwingRangeOfMotionConstraint(
   return std::make_unique<RangeOfMotionConstraint>(m, "swing_range_of_motion",
                                                    std::move(instants));
 }
+std::vector<double> TimeGrid(double horizon, double dt) {
+  std::vector<double> t;
+  const int n = static_cast<int>(std::floor(horizon / dt + 1e-9));
+  for (int k = 0; k <= n; ++k) t.push_back(k * dt);
+  if (horizon - t.back() > 1e-9) t.push_back(horizon);
+  return t;
+}
+
 std::vector<std::pair<double, int>> RangeOfMotionExcess(const SrbdModel& m,
                                                         const Eigen::VectorXd& x, double dt,
                                                         double tol, double* max_excess) {
-  const int n = static_cast<int>(std::floor(m.horizon / dt + 1e-9)) + 1;
+  const std::vector<double> grid = TimeGrid(m.horizon, dt);
+  const int n = static_cast<int>(grid.size());
   std::vector<RomInstant> instants;
   for (int i = 0; i < m.num_feet(); ++i)
-    for (int k = 0; k < n; ++k) instants.push_back({std::min(k * dt, m.horizon), i});
+    for (double t : grid) instants.push_back({t, i});
   const RangeOfMotionConstraint rom(m, "range_of_motion", instants);
   Eigen::VectorXd g(rom.rows()), lo(rom.rows()), hi(rom.rows());
   rom.Evaluate(x, g);
@@ -866,14 +875,6 @@ std::vector<std::pair<double, int>> RangeOfMotionExcess(const SrbdModel& m,
   return cuts;
 }
 
-std::vector<double> TimeGrid(double horizon, double dt) {
-  std::vector<double> t;
-  const int n = static_cast<int>(std::floor(horizon / dt + 1e-9));
-  for (int k = 0; k <= n; ++k) t.push_back(k * dt);
-  if (horizon - t.back() > 1e-9) t.push_back(horizon);
-  return t;
-}
-
 std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
                                    const std::vector<double>& times, double lin_limit,
                                    double ang_limit) {
@@ -885,14 +886,19 @@ std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
   const DynamicsConstraint dyn(m, probe);
   Eigen::VectorXd g(dyn.rows());
   dyn.Evaluate(x, g);
+  // Angular residual as an acceleration, as the check measures it: I_W^-1 g_ang with
+  // I_W^-1 = R I_B^-1 R^T, i.e. |I_B^-1 R^T g_ang|.
   const Mat3 inv_inertia = m.robot.inertia_B.inverse();
+  PhaseSpline::Eval ang_eval = m.base_ang.MakeEval();
   std::vector<double> cuts;
   for (size_t k = 0; k + 1 < times.size(); ++k) {
     double lin = 0, ang = 0;
     for (int j = 0; j < kInner; ++j) {
       const int r = 6 * static_cast<int>(k * kInner + j);
+      m.base_ang.Evaluate(x, probe[k * kInner + j], ang_eval);
+      const Mat3 R = EulerZyx(ang_eval.value[0]).R;
       lin += g.segment<3>(r).squaredNorm() / kInner;
-      ang += (inv_inertia * g.segment<3>(r + 3)).squaredNorm() / kInner;
+      ang += (inv_inertia * (R.transpose() * g.segment<3>(r + 3))).squaredNorm() / kInner;
     }
     if (std::sqrt(lin) > lin_limit || std::sqrt(ang) > ang_limit)
       cuts.push_back(0.5 * (times[k] + times[k + 1]));

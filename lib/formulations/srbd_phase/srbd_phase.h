@@ -34,10 +34,11 @@ class SrbdPhaseFormulation {
     /// (swing_range_of_motion): the 50 ms grid alone let swings loop out of their box.
     bool swing_range_of_motion = true;
     /// Extra range-of-motion instants (t [s], foot) in swing_range_of_motion, e.g. where a
-    /// solved plan left a box between the rows (the planner's re-solve rounds).
+    /// solved plan left a box between the rows (the planner's check rounds). Part of that
+    /// set: ignored when swing_range_of_motion is off.
     std::vector<std::pair<double, int>> extra_range_of_motion;
     /// Instants [s] between the dynamics rows where the residual is kept within
-    /// dynamics_band (linear [m/s^2], angular [rad/s^2] through the body inertia):
+    /// dynamics_band (linear [m/s^2], angular [rad/s^2] times the body inertia's diagonal):
     /// the `dynamics_between` set, empty by default.
     std::vector<double> extra_dynamics;
     double dynamics_band[2] = {1.0, 1.5};
