@@ -25,9 +25,10 @@ SolverResult SolveTask(Nlp& nlp, const SolverOptions& options, const ProgressCal
                        const Problem& problem);
 
 /// Completes a plan from result.solver.x: the trajectory at output.sample_dt, the independent
-/// check on a 1 ms grid (SPEC §10), sizes and the summary. `sample(x, dt)` samples the
-/// formulation's solution.
+/// check on a 1 ms grid (SPEC §10; `check` if the caller already ran it on this x), sizes and
+/// the summary. `sample(x, dt)` samples the formulation's solution.
 void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
-                const std::function<Trajectory(const Eigen::VectorXd&, double)>& sample);
+                const std::function<Trajectory(const Eigen::VectorXd&, double)>& sample,
+                const VerifyReport* check = nullptr);
 
 }  // namespace towr

@@ -1,8 +1,8 @@
 #include "planner/planner.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "formulations/srbd_phase/srbd_constraints.h"
@@ -19,16 +19,22 @@ constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC 
 constexpr int kCheckRounds = 2;      // re-solves after a failed physics check, at most
 constexpr double kRomCutTol = 0.01;  // [m] box excursions that get a row
 
-/// Appends the values of `add` that are not within 1e-9 of one already in `to` (a round
-/// that fails where the previous one did must not get a second, identical row).
-template <class T, class Key>
-void AppendNew(std::vector<T>& to, const std::vector<T>& add, Key key) {
-  for (const T& a : add) {
-    const bool known = std::any_of(to.begin(), to.end(), [&](const T& b) {
-      return key(a).second == key(b).second && std::abs(key(a).first - key(b).first) < 1e-9;
-    });
-    if (!known) to.push_back(a);
-  }
+/// Appends the values of `add` not yet in `to`. The scans compute a time the same way each
+/// round, so a round that fails where the previous one did yields the identical value, which
+/// must not become a second, identical row.
+template <class T>
+void AppendMissing(std::vector<T>& to, const std::vector<T>& add) {
+  for (const T& a : add)
+    if (std::find(to.begin(), to.end(), a) == to.end()) to.push_back(a);
+}
+
+/// Adds the effort of `from` (iterations and times) to `to`: a plan's numbers are those of
+/// every solve that led to it.
+void AddEffort(SolverResult& to, const SolverResult& from) {
+  to.iterations += from.iterations;
+  to.solve_time_s += from.solve_time_s;
+  to.cpu_time_s += from.cpu_time_s;
+  to.eval_time_s += from.eval_time_s;
 }
 
 /// What a solver status that is not a success means, in a few words ("" if nothing to add).
@@ -104,11 +110,12 @@ SolverResult SolveTask(Nlp& nlp, const SolverOptions& options, const ProgressCal
 }
 
 void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
-                const std::function<Trajectory(const Eigen::VectorXd&, double)>& sample) {
+                const std::function<Trajectory(const Eigen::VectorXd&, double)>& sample,
+                const VerifyReport* check) {
   const Problem& p = result.problem;
   result.n_jacobian_nonzeros = nlp.n_jacobian_nonzeros();
   result.trajectory = sample(result.solver.x, p.output.sample_dt);
-  result.verify = Verify(p, terrain, sample(result.solver.x, kVerifyDt));
+  result.verify = check ? *check : Verify(p, terrain, sample(result.solver.x, kVerifyDt));
   FillSummary(result, nlp.n_variables(), nlp.n_constraints());
   // A failed solve says which constraint stopped it (the row violated most, in its unit).
   if (!result.summary.converged && result.summary.status != kStatusInterrupted) {
@@ -183,10 +190,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     opt.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - first.cpu_time_s);
     opt.max_iter = std::max(1, p.solver.max_iter - first.iterations);
     result.solver = solve(full.nlp());
-    result.solver.iterations += first.iterations;
-    result.solver.solve_time_s += first.solve_time_s;
-    result.solver.cpu_time_s += first.cpu_time_s;
-    result.solver.eval_time_s += first.eval_time_s;
+    AddEffort(result.solver, first);
   } else {
     result.solver.max_violation = full.nlp().MaxViolation(first.x);
     // Out of time with swings still in the ground: not a solution of the full problem.
@@ -203,56 +207,51 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   SrbdPhaseFormulation* final_formulation = &full;
   std::vector<std::unique_ptr<SrbdPhaseFormulation>> rounds;
   SrbdPhaseFormulation::Options round_options = full_options;
+  std::optional<VerifyReport> check;  // of result.solver.x, once computed
   for (int round = 0; round < kCheckRounds && result.solver.converged && !SolverStopRequested();
        ++round) {
-    const VerifyReport check =
-        Verify(p, *terrain, final_formulation->Sample(result.solver.x, kVerifyDt));
-    if (check.passed) break;
-    double excess = 0;
-    auto cuts = RangeOfMotionExcess(final_formulation->model(), result.solver.x, kVerifyDt,
-                                    kRomCutTol, &excess);
-    if (excess <= p.verify.range_of_motion) cuts.clear();
+    check = Verify(p, *terrain, final_formulation->Sample(result.solver.x, kVerifyDt));
+    if (check->passed) break;
+    const SrbdModel& model = final_formulation->model();
+    std::vector<std::pair<double, int>> rom_cuts;
+    if (check->max_range_of_motion_violation > p.verify.range_of_motion)
+      rom_cuts = RangeOfMotionExcess(model, result.solver.x, kVerifyDt, kRomCutTol);
     std::vector<double> dyn_cuts;
-    if (check.lin_residual_rms > p.verify.lin_residual_rms ||
-        check.ang_residual_rms > p.verify.ang_residual_rms)
-      dyn_cuts = DynamicsExcess(final_formulation->model(), result.solver.x,
+    if (check->lin_residual_rms > p.verify.lin_residual_rms ||
+        check->ang_residual_rms > p.verify.ang_residual_rms)
+      dyn_cuts = DynamicsExcess(model, result.solver.x,
                                 TimeGrid(p.duration, p.discretization.dt_dynamics),
                                 p.verify.lin_residual_rms, p.verify.ang_residual_rms);
-    if (cuts.empty() && dyn_cuts.empty()) break;
     const double cpu_left = p.solver.max_cpu_time - result.solver.cpu_time_s;
     const int iter_left = p.solver.max_iter - result.solver.iterations;
     if (cpu_left < 1.0 || iter_left < 1) break;
-    AppendNew(round_options.extra_range_of_motion, cuts, [](const auto& c) { return c; });
-    AppendNew(round_options.extra_dynamics, dyn_cuts,
-              [](double t) { return std::make_pair(t, 0); });
+    const size_t rows_before =
+        round_options.extra_range_of_motion.size() + round_options.extra_dynamics.size();
+    AppendMissing(round_options.extra_range_of_motion, rom_cuts);
+    AppendMissing(round_options.extra_dynamics, dyn_cuts);
+    if (round_options.extra_range_of_motion.size() + round_options.extra_dynamics.size() ==
+        rows_before)
+      break;  // nothing new to add: the same problem again would end the same way
     rounds.push_back(std::make_unique<SrbdPhaseFormulation>(p, *terrain, schedule, round_options));
     SrbdPhaseFormulation& next = *rounds.back();
     next.nlp().SetInitialGuess(result.solver.x);
     opt.max_cpu_time = cpu_left;
     opt.max_iter = iter_left;
     SolverResult r = solve(next.nlp());
-    r.iterations += result.solver.iterations;
-    r.solve_time_s += result.solver.solve_time_s;
-    r.cpu_time_s += result.solver.cpu_time_s;
-    r.eval_time_s += result.solver.eval_time_s;
-    if (r.status == kStatusInterrupted) {  // reported as such, with the round's iterate
-      result.solver = r;
-      final_formulation = &next;
+    if (!r.converged && r.status != kStatusInterrupted) {
+      AddEffort(result.solver, r);  // the time spent counts; the plan stays the one checked
       break;
     }
-    if (!r.converged) {
-      result.solver.iterations = r.iterations;  // the time spent counts
-      result.solver.solve_time_s = r.solve_time_s;
-      result.solver.cpu_time_s = r.cpu_time_s;
-      result.solver.eval_time_s = r.eval_time_s;
-      break;
-    }
+    // Converged, or interrupted (reported as such, with the round's iterate).
+    AddEffort(r, result.solver);
     result.solver = r;
     final_formulation = &next;
+    check.reset();
   }
-  FinishPlan(result, final_formulation->nlp(), *terrain, [&](const Eigen::VectorXd& x, double dt) {
-    return final_formulation->Sample(x, dt);
-  });
+  FinishPlan(
+      result, final_formulation->nlp(), *terrain,
+      [&](const Eigen::VectorXd& x, double dt) { return final_formulation->Sample(x, dt); },
+      check ? &*check : nullptr);
   return result;
 }
 

@@ -853,7 +853,7 @@ std::vector<std::pair<double, int>> RangeOfMotionExcess(const SrbdModel& m,
   rom.Bounds(lo, hi);
   const Eigen::VectorXd row_excess = (lo - g).cwiseMax(g - hi);
   std::vector<std::pair<double, int>> cuts;
-  *max_excess = 0;
+  double largest = 0;
   for (int i = 0; i < m.num_feet(); ++i) {
     int best = -1;  // grid index of the largest excess in the current run
     double best_excess = 0;
@@ -862,16 +862,17 @@ std::vector<std::pair<double, int>> RangeOfMotionExcess(const SrbdModel& m,
       if (k < n) {
         const int r = 3 * (i * n + k);
         e = row_excess.segment<3>(r).maxCoeff();
-        *max_excess = std::max(*max_excess, e);
+        largest = std::max(largest, e);
       }
       if (e > tol) {
         if (best < 0 || e > best_excess) best = k, best_excess = e;
       } else if (best >= 0) {
-        cuts.emplace_back(instants[i * n + best].t, i);
+        cuts.emplace_back(grid[best], i);
         best = -1;
       }
     }
   }
+  if (max_excess) *max_excess = largest;
   return cuts;
 }
 

@@ -40,10 +40,11 @@ std::unique_ptr<ConstraintSet> MakeSwingRangeOfMotionConstraint(
 
 /// Where the plan x leaves a foot's range-of-motion box by more than `tol` [m] on a grid of
 /// spacing dt [s]: for each foot, the time of the largest excess of every run of grid times
-/// above `tol`, with the largest excess found anywhere in `max_excess` [m].
+/// above `tol`; the largest excess found anywhere goes to `max_excess` [m] if given.
 std::vector<std::pair<double, int>> RangeOfMotionExcess(const SrbdModel& m,
                                                         const Eigen::VectorXd& x, double dt,
-                                                        double tol, double* max_excess);
+                                                        double tol,
+                                                        double* max_excess = nullptr);
 
 /// Where the plan x violates the dynamics most between the rows: for every interval
 /// [t_k, t_k+1] of `times`, the RMS of the residual at 5 inner points, linear [m/s^2] and

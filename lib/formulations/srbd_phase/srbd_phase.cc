@@ -395,8 +395,8 @@ void SrbdPhaseFormulation::AddConstraints() {
   if (m.base_lin.segments().size() > 1) nlp_.AddConstraint(MakeBaseAccelerationContinuity(m));
   if (!options_.extra_dynamics.empty())
     nlp_.AddConstraint(MakeDynamicsBandConstraint(m, options_.extra_dynamics,
-                                                  options_.dynamics_band[0],
-                                                  options_.dynamics_band[1]));
+                                                  options_.dynamics_band_lin,
+                                                  options_.dynamics_band_ang));
   nlp_.AddConstraint(MakeRangeOfMotionConstraint(m, TimeGrid(m.horizon, disc.dt_range_of_motion)));
   if (options_.swing_range_of_motion)
     nlp_.AddConstraint(MakeSwingRangeOfMotionConstraint(m, problem_.swing_clearance.samples,

@@ -37,11 +37,11 @@ class SrbdPhaseFormulation {
     /// solved plan left a box between the rows (the planner's check rounds). Part of that
     /// set: ignored when swing_range_of_motion is off.
     std::vector<std::pair<double, int>> extra_range_of_motion;
-    /// Instants [s] between the dynamics rows where the residual is kept within
-    /// dynamics_band (linear [m/s^2], angular [rad/s^2] times the body inertia's diagonal):
+    /// Instants [s] between the dynamics rows where the residual is kept within a band:
     /// the `dynamics_between` set, empty by default.
     std::vector<double> extra_dynamics;
-    double dynamics_band[2] = {1.0, 1.5};
+    double dynamics_band_lin = 1.0;  ///< [m/s^2] per linear component
+    double dynamics_band_ang = 1.5;  ///< [rad/s^2], times the body inertia's diagonal
   };
 
   SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
