@@ -1,5 +1,6 @@
-// Where a plan leaves its range-of-motion box or violates the dynamics between the rows
-// (RangeOfMotionExcess, DynamicsExcess): the locations the planner's check rounds add rows at.
+// Where a plan leaves its range-of-motion box, cuts into the terrain or violates the dynamics
+// between the rows (RangeOfMotionExcess, ClearanceExcess, DynamicsExcess): the locations the
+// planner's check rounds add rows at.
 #include <gtest/gtest.h>
 
 #include "formulations/srbd_phase/srbd_constraints.h"
@@ -72,6 +73,65 @@ TEST(RangeOfMotionExcess, OneCutPerExcursion) {
   EXPECT_LT(cuts[0].first, cuts[1].first);
   EXPECT_EQ(cuts[0].second, 0);
   EXPECT_EQ(cuts[1].second, 0);
+}
+
+TEST(ClearanceExcess, NoneForLiftedSwings) {
+  StandingTask task;
+  double deepest = 1;
+  const auto cuts =
+      ClearanceExcess(task.formulation.model(), task.formulation.nlp().InitialGuess(), 0.005,
+                      100, &deepest);
+  EXPECT_TRUE(cuts.empty());
+  EXPECT_LE(deepest, 0.0);  // the guess lifts every swing 10 cm at its middle
+}
+
+TEST(ClearanceExcess, FindsASwingThroughTheGround) {
+  StandingTask task;
+  const SrbdModel& m = task.formulation.model();
+  Eigen::VectorXd x = task.formulation.nlp().InitialGuess();
+  // Foot L's first swing: its inner node 0.2 m down, i.e. 0.1 m below the ground.
+  const auto& segs = m.motion[0].segments();
+  int s0 = -1;
+  for (int s = 0; s < static_cast<int>(segs.size()) && s0 < 0; ++s)
+    if (!segs[s].constant) s0 = s;
+  ASSERT_GE(s0, 0);
+  ASSERT_EQ(segs[s0].count, 2);
+  const int node = segs[s0].node1;
+  x[m.motion[0].nodes()[node].pos_var + 2] -= 0.2;
+  double deepest = 0;
+  const auto cuts = ClearanceExcess(m, x, 0.005, 100, &deepest);
+  EXPECT_NEAR(deepest, 0.1, 1e-9);  // at the node itself (end of piece s0, start of s0 + 1)
+  // One run in each of the two pieces, each with its first, deepest and last point; the
+  // deepest point is the node, which ends the run in piece s0 and starts it in s0 + 1.
+  ASSERT_EQ(cuts.size(), 4u);
+  for (const PiecePoint& c : cuts) {
+    EXPECT_EQ(c.foot, 0);
+    EXPECT_TRUE(c.segment == s0 || c.segment == s0 + 1);
+    PhaseSpline::PieceEval e;
+    m.motion[0].EvaluatePiece(x, c.segment, c.fraction, e);
+    EXPECT_GT(-e.value[0].z(), 0.005);  // every cut is deeper than the tolerance
+  }
+  EXPECT_EQ(cuts[1].segment, s0);
+  EXPECT_DOUBLE_EQ(cuts[1].fraction, 1.0);  // deepest (and last) point of piece s0
+  EXPECT_EQ(cuts[2].segment, s0 + 1);
+  EXPECT_DOUBLE_EQ(cuts[2].fraction, 0.0);  // deepest (and first) point of piece s0 + 1
+  // The swing_clearance set gains one row per cut, valued at the foot's height there.
+  SrbdPhaseFormulation::Options o;
+  o.extra_clearance = cuts;
+  SrbdPhaseFormulation with_rows(task.problem, *task.terrain, task.problem.gait.phases, o);
+  const ConstraintSet* set = nullptr;
+  for (const auto& c : with_rows.nlp().constraints())
+    if (c->name() == "swing_clearance") set = c.get();
+  ASSERT_NE(set, nullptr);
+  Eigen::VectorXd g(set->rows());
+  set->Evaluate(x, g);
+  const int n = set->rows() - static_cast<int>(cuts.size());
+  for (size_t r = 0; r < cuts.size(); ++r) {
+    PhaseSpline::PieceEval e;
+    m.motion[0].EvaluatePiece(x, cuts[r].segment, cuts[r].fraction, e);
+    EXPECT_NEAR(g[n + r], e.value[0].z(), 1e-12);
+  }
+  EXPECT_NEAR(g.minCoeff(), -0.1, 1e-9);
 }
 
 TEST(DynamicsExcess, CutsEveryPieceWhereTheResidualIsAboveTheLimit) {

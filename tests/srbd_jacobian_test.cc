@@ -37,12 +37,14 @@ Eigen::VectorXd RandomPoint(const Nlp& nlp, unsigned seed) {
 }
 
 /// Every optional constraint set on, so all of them are checked, including the rows the
-/// planner's check rounds add (extra range-of-motion instants, banded dynamics rows).
+/// planner's check rounds add (extra range-of-motion instants, banded dynamics rows, extra
+/// clearance points on foot 0's first swing, pieces 1 and 2 after its first stance).
 SrbdPhaseFormulation::Options AllConstraints() {
   SrbdPhaseFormulation::Options o;
   o.swing_clearance = o.swing_shape = o.swing_envelope = o.swing_ends = true;
   o.extra_range_of_motion = {{0.37, 0}, {1.13, 0}};
   o.extra_dynamics = {0.0125, 0.8125, 1.5875};
+  o.extra_clearance = {{0, 1, 0.37}, {0, 2, 0.81}};
   return o;
 }
 

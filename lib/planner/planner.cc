@@ -16,8 +16,9 @@ namespace towr {
 
 namespace {
 constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC §10)
-constexpr int kCheckRounds = 2;      // re-solves after a failed physics check, at most
+constexpr int kCheckRounds = 4;      // re-solves after a failed physics check, at most
 constexpr double kRomCutTol = 0.01;  // [m] box excursions that get a row
+constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 
 /// Appends the values of `add` not yet in `to`. The scans compute a time the same way each
 /// round, so a round that fails where the previous one did yields the identical value, which
@@ -199,9 +200,11 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // Check rounds: a converged plan that fails the independent check because a foot leaves
   // its box between the rows (with optimized timing a swing can move away from the swing
   // samples, which sit at the initial schedule) or because the dynamics residual between the
-  // rows is too large is solved again from itself, with range-of-motion rows where it left a
-  // box and banded dynamics rows in the intervals of the dynamics grid whose residual is too
-  // large. At most kCheckRounds, within the time budget; a round that does not converge is
+  // rows is too large, or because a swing cuts into the terrain between the clearance samples,
+  // is solved again from itself, with range-of-motion rows where it left a box, banded
+  // dynamics rows in the intervals of the dynamics grid whose residual is too large and
+  // clearance rows where a swing is below the terrain. At most kCheckRounds, within the time
+  // budget; a round that does not converge is
   // dropped (the plan before it is reported, with its failed check); a converged round is
   // kept even if its plan still fails the check (the check then says why).
   SrbdPhaseFormulation* final_formulation = &full;
@@ -216,6 +219,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     std::vector<std::pair<double, int>> rom_cuts;
     if (check->max_range_of_motion_violation > p.verify.range_of_motion)
       rom_cuts = RangeOfMotionExcess(model, result.solver.x, kVerifyDt, kRomCutTol);
+    std::vector<PiecePoint> clearance_cuts;
+    if (check->max_penetration > p.verify.penetration && round_options.swing_clearance)
+      clearance_cuts = ClearanceExcess(model, result.solver.x, kClearanceCutTol);
     std::vector<double> dyn_cuts;
     if (check->lin_residual_rms > p.verify.lin_residual_rms ||
         check->ang_residual_rms > p.verify.ang_residual_rms)
@@ -225,12 +231,15 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     const double cpu_left = p.solver.max_cpu_time - result.solver.cpu_time_s;
     const int iter_left = p.solver.max_iter - result.solver.iterations;
     if (cpu_left < 1.0 || iter_left < 1) break;
-    const size_t rows_before =
-        round_options.extra_range_of_motion.size() + round_options.extra_dynamics.size();
+    auto extra_rows = [&] {
+      return round_options.extra_range_of_motion.size() + round_options.extra_dynamics.size() +
+             round_options.extra_clearance.size();
+    };
+    const size_t rows_before = extra_rows();
     AppendMissing(round_options.extra_range_of_motion, rom_cuts);
     AppendMissing(round_options.extra_dynamics, dyn_cuts);
-    if (round_options.extra_range_of_motion.size() + round_options.extra_dynamics.size() ==
-        rows_before)
+    AppendMissing(round_options.extra_clearance, clearance_cuts);
+    if (extra_rows() == rows_before)
       break;  // nothing new to add: the same problem again would end the same way
     rounds.push_back(std::make_unique<SrbdPhaseFormulation>(p, *terrain, schedule, round_options));
     SrbdPhaseFormulation& next = *rounds.back();

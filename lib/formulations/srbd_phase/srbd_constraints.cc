@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "math/euler_zyx.h"
@@ -396,7 +397,8 @@ class TerrainConstraint : public ConstraintSet {
 // ---------------------------------------------------------------------------------------
 class SwingClearanceConstraint : public ConstraintSet {
  public:
-  SwingClearanceConstraint(const SrbdModel& m, int samples, double clearance)
+  SwingClearanceConstraint(const SrbdModel& m, int samples, double clearance,
+                           const std::vector<PiecePoint>& extra)
       : ConstraintSet("swing_clearance", 0), m_(m), clearance_(clearance) {
     for (int i = 0; i < m.num_feet(); ++i) {
       const auto& segs = m.motion[i].segments();
@@ -405,6 +407,13 @@ class SwingClearanceConstraint : public ConstraintSet {
         for (int j = 1; j <= samples; ++j)
           rows_.push_back({i, s, static_cast<double>(j) / (samples + 1)});
       }
+    }
+    for (const PiecePoint& q : extra) {
+      if (q.foot < 0 || q.foot >= m.num_feet() || q.segment < 0 ||
+          q.segment >= static_cast<int>(m.motion[q.foot].segments().size()) ||
+          m.motion[q.foot].segments()[q.segment].constant)
+        throw std::invalid_argument("swing_clearance: extra point not on a swing piece");
+      rows_.push_back({q.foot, q.segment, std::clamp(q.fraction, 0.0, 1.0)});
     }
     set_rows(static_cast<int>(rows_.size()));
   }
@@ -876,6 +885,45 @@ std::vector<std::pair<double, int>> RangeOfMotionExcess(const SrbdModel& m,
   return cuts;
 }
 
+std::vector<PiecePoint> ClearanceExcess(const SrbdModel& m, const Eigen::VectorXd& x, double tol,
+                                        int per_piece, double* deepest) {
+  std::vector<PiecePoint> cuts;
+  double worst = 0;
+  PhaseSpline::PieceEval e;
+  for (int i = 0; i < m.num_feet(); ++i) {
+    const auto& segs = m.motion[i].segments();
+    for (int s = 0; s < static_cast<int>(segs.size()); ++s) {
+      if (segs[s].constant) continue;
+      // The current run of fractions deeper than tol: first, deepest and last point.
+      double best_depth = 0, best_fraction = -1, first = -1, last = -1;
+      for (int j = 0; j <= per_piece + 1; ++j) {
+        double depth = -1;
+        const double fraction = static_cast<double>(j) / per_piece;
+        if (j <= per_piece) {
+          m.motion[i].EvaluatePiece(x, s, fraction, e);
+          const Vec3& p = e.value[0];
+          depth = m.SwingTerrain().Height(p.x(), p.y()) - p.z();
+          worst = std::max(worst, depth);
+        }
+        if (depth > tol) {
+          if (first < 0) first = fraction;
+          last = fraction;
+          if (best_fraction < 0 || depth > best_depth) best_depth = depth, best_fraction = fraction;
+        } else if (best_fraction >= 0) {
+          // Rows at both ends of the run too: a row at the deepest point alone lets the
+          // swing cut into the terrain right next to it in the next solve.
+          for (double f : {first, best_fraction, last})
+            if (std::find(cuts.begin(), cuts.end(), PiecePoint{i, s, f}) == cuts.end())
+              cuts.push_back({i, s, f});
+          best_fraction = first = last = -1;
+        }
+      }
+    }
+  }
+  if (deepest) *deepest = worst;
+  return cuts;
+}
+
 std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
                                    const std::vector<double>& times, double lin_limit,
                                    double ang_limit) {
@@ -910,9 +958,9 @@ std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
 std::unique_ptr<ConstraintSet> MakeTerrainConstraint(const SrbdModel& m) {
   return std::make_unique<TerrainConstraint>(m);
 }
-std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(const SrbdModel& m, int samples,
-                                                            double clearance) {
-  return std::make_unique<SwingClearanceConstraint>(m, samples, clearance);
+std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(
+    const SrbdModel& m, int samples, double clearance, const std::vector<PiecePoint>& extra) {
+  return std::make_unique<SwingClearanceConstraint>(m, samples, clearance, extra);
 }
 std::unique_ptr<ConstraintSet> MakeSwingEndsConstraint(const SrbdModel& m) {
   return std::make_unique<SwingEndsConstraint>(m);

@@ -58,10 +58,28 @@ std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
 /// and >= 0 for every swing node [m].
 std::unique_ptr<ConstraintSet> MakeTerrainConstraint(const SrbdModel& m);
 
+/// A point of a foot's motion spline: `fraction` (0..1) of piece `segment` of foot `foot`.
+/// It follows the piece when the phase durations change.
+struct PiecePoint {
+  int foot = 0, segment = 0;
+  double fraction = 0;
+  bool operator==(const PiecePoint& o) const {
+    return foot == o.foot && segment == o.segment && fraction == o.fraction;
+  }
+};
+
 /// Swing polynomials above the terrain between nodes: p_z(s T) - h(p_xy(s T)) >= clearance
-/// at fractions s = j/(samples+1) of every swing piece [m].
-std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(const SrbdModel& m, int samples,
-                                                            double clearance);
+/// at fractions s = j/(samples+1) of every swing piece [m], and at the `extra` points (e.g.
+/// where a solved plan cut into the terrain between the samples, ClearanceExcess).
+std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(
+    const SrbdModel& m, int samples, double clearance, const std::vector<PiecePoint>& extra = {});
+
+/// Where the plan x has a swinging foot more than `tol` [m] below the swing terrain: each
+/// swing piece is scanned at `per_piece` + 1 evenly spaced fractions, and every run of
+/// fractions deeper than `tol` gives its deepest point. The deepest penetration found goes to
+/// `deepest` [m] if given.
+std::vector<PiecePoint> ClearanceExcess(const SrbdModel& m, const Eigen::VectorXd& x, double tol,
+                                        int per_piece = 100, double* deepest = nullptr);
 
 /// Feet leave and reach the ground from outside: at lift-off and touch-down of every swing
 /// (velocity zero there), the foot acceleration points out of the terrain,

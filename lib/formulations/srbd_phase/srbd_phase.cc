@@ -404,7 +404,8 @@ void SrbdPhaseFormulation::AddConstraints() {
   nlp_.AddConstraint(MakeTerrainConstraint(m));
   if (options_.swing_clearance) {
     nlp_.AddConstraint(MakeSwingClearanceConstraint(m, problem_.swing_clearance.samples,
-                                                    problem_.swing_clearance.height));
+                                                    problem_.swing_clearance.height,
+                                                    options_.extra_clearance));
   }
   if (options_.swing_ends) nlp_.AddConstraint(MakeSwingEndsConstraint(m));
   nlp_.AddConstraint(MakeForceConstraint(m));

@@ -1,6 +1,7 @@
 #pragma once
 #include <memory>
 
+#include "formulations/srbd_phase/srbd_constraints.h"
 #include "formulations/srbd_phase/srbd_model.h"
 #include "nlp/nlp.h"
 #include "output/trajectory.h"
@@ -40,6 +41,10 @@ class SrbdPhaseFormulation {
     /// Instants [s] between the dynamics rows where the residual is kept within a band:
     /// the `dynamics_between` set, empty by default.
     std::vector<double> extra_dynamics;
+    /// Extra swing_clearance points, e.g. where a solved plan cut into the terrain between
+    /// the samples (the planner's check rounds). Part of that set: ignored when
+    /// swing_clearance is off.
+    std::vector<PiecePoint> extra_clearance;
     double dynamics_band_lin = 1.0;  ///< [m/s^2] per linear component
     double dynamics_band_ang = 1.5;  ///< [rad/s^2], times the body inertia's diagonal
   };
