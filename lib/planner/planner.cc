@@ -8,6 +8,7 @@
 #include "formulations/srbd_phase/srbd_constraints.h"
 #include "formulations/srbd_phase/srbd_phase.h"
 #include "planner/formulation_plans.h"
+#include "terrain/terrain_envelope.h"
 #include "verify/verify.h"
 #include "problem/input_error.h"
 #include "version.h"
@@ -18,6 +19,10 @@ namespace {
 constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC §10)
 constexpr int kCheckRounds = 4;      // re-solves after a failed physics check, at most
 constexpr double kRomCutTol = 0.01;  // [m] box excursions that get a row
+constexpr double kStage0Smoothing = 0.05;  // [m] half-width of stage 0's terrain average
+constexpr int kStage0IterShare = 10;  // stage 0 gets max_iter / 10 iterations (at least
+constexpr int kStage0MinIter = 50;    // 50) and max_cpu_time / 4
+constexpr int kStage0CpuShare = 4;
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 
 /// Appends the values of `add` not yet in `to`. The scans compute a time the same way each
@@ -168,7 +173,33 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   SrbdPhaseFormulation::Options relaxed_options;
   relaxed_options.swing_clearance = false;
   SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);
-  const SolverResult first = solve(relaxed.nlp());
+  // Stage 0 (any terrain but flat): the stage-1 problem on a smoothed copy of the terrain
+  // (heights averaged over +-kStage0Smoothing, a C2 B-spline), whose plan starts stage 1.
+  // Edges, steps and kinks have no gradient (or a jump) in the real terrain, so a foothold
+  // or a swing that meets one is not told where to go; on the smoothed copy they are ramps
+  // of 10 cm. The thesis models its gap as a parabola for the same reason (5.5.1.2).
+  SolverResult zero;
+  const bool smooth_first = p.terrain.type != TerrainType::kFlat;
+  if (smooth_first) {
+    const TaskBox box = TaskBoxOf(p);
+    const EnvelopeTerrain smoothed(*terrain, box.lo, box.hi, box.resolution, 0.0,
+                                   kStage0Smoothing);
+    SrbdPhaseFormulation stage0(p, smoothed, schedule, relaxed_options);
+    // A try with a small share of the budget: where the smoothed problem is not solved
+    // quickly (biped_chimney_lr: 1416 iterations), stage 1 starts from the usual guess.
+    SolverOptions opt0 = opt;
+    opt0.max_iter = std::min(p.solver.max_iter,
+                             std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare));
+    opt0.max_cpu_time = p.solver.max_cpu_time / kStage0CpuShare;
+    zero = SolveTask(stage0.nlp(), opt0, progress, p);
+    if (zero.converged) relaxed.nlp().SetInitialGuess(zero.x);
+    opt.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - zero.cpu_time_s);
+    opt.max_iter = std::max(1, p.solver.max_iter - zero.iterations);
+  }
+  // An interrupt during stage 0 ends the solve there (reported as interrupted).
+  const bool stopped = smooth_first && zero.status == kStatusInterrupted;
+  SolverResult first = stopped ? zero : solve(relaxed.nlp());
+  if (smooth_first && !stopped) AddEffort(first, zero);
   // Default options: no swing envelope and no swing-ends rows yet; measured, neither makes
   // the benchmark set better as a whole (docs/formulation-srbd-phase.md).
   // swing_clearance.enabled: auto = on unless the terrain is flat (a swing over flat ground

@@ -18,7 +18,8 @@ namespace towr {
 /// covers: edges and steps become smooth ramps that start `dilation` before them instead of
 /// near-vertical walls, so clearance rows against it have informative gradients. On a plane
 /// of slope s it lies about s * dilation above the plane. Outside the rectangle it is the
-/// original terrain.
+/// original terrain. With dilation 0 it is not an envelope but a smoothed copy (the planner's
+/// stage 0): steps become ramps of 2 `smoothing`, planes stay planes.
 class EnvelopeTerrain : public Terrain {
  public:
   EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen::Vector2d hi,

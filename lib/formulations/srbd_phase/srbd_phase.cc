@@ -134,6 +134,25 @@ Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double 
 
 }  // namespace
 
+TaskBox TaskBoxOf(const Problem& problem) {
+  Eigen::Vector2d lo = problem.initial.base.pos.head<2>(), hi = lo;
+  auto add = [&](const Eigen::Vector2d& q) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  };
+  add(problem.goal.base.pos.head<2>());
+  for (const auto& f : problem.initial.feet) add(f.head<2>());
+  double reach = 0;
+  for (const auto& f : problem.robot.feet)
+    reach = std::max(reach, f.nominal_B.head<2>().norm() + f.range_of_motion.head<2>().norm());
+  const double pad = reach + 0.5;
+  TaskBox box;
+  box.lo = lo - Eigen::Vector2d::Constant(pad);
+  box.hi = hi + Eigen::Vector2d::Constant(pad);
+  box.resolution = std::max(0.01, std::sqrt((box.hi - box.lo).prod() / 4e5));
+  return box;
+}
+
 SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
                                            const ContactSchedule& schedule, Options options)
     : problem_(problem),
@@ -141,25 +160,10 @@ SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain
       options_(options),
       model_(std::make_unique<SrbdModel>(problem, terrain, schedule)) {
   if (options_.swing_envelope) {
-    // Envelope over the task's xy box (start and goal base, initial feet), padded by the
-    // reach of the legs plus a margin.
-    Eigen::Vector2d lo = problem.initial.base.pos.head<2>(), hi = lo;
-    auto add = [&](const Eigen::Vector2d& q) {
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    };
-    add(problem.goal.base.pos.head<2>());
-    for (const auto& f : problem.initial.feet) add(f.head<2>());
-    double reach = 0;
-    for (const auto& f : problem.robot.feet)
-      reach = std::max(reach, f.nominal_B.head<2>().norm() + f.range_of_motion.head<2>().norm());
-    const double pad = reach + 0.5;
-    lo -= Eigen::Vector2d::Constant(pad);
-    hi += Eigen::Vector2d::Constant(pad);
     // 1 cm grid (coarser for very large tasks), 1 cm smoothing, dilation = smoothing + 2 cells.
-    const double area = (hi - lo).prod();
-    const double res = std::max(0.01, std::sqrt(area / 4e5));
-    envelope_ = std::make_unique<EnvelopeTerrain>(terrain, lo, hi, res, 3 * res, res);
+    const TaskBox box = TaskBoxOf(problem);
+    envelope_ = std::make_unique<EnvelopeTerrain>(terrain, box.lo, box.hi, box.resolution,
+                                                  3 * box.resolution, box.resolution);
     model_->swing_terrain = envelope_.get();
   }
   AddVariables();

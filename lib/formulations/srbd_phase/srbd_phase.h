@@ -9,6 +9,15 @@
 
 namespace towr {
 
+/// The xy rectangle a task can touch: start and goal base and the initial feet, padded by
+/// the legs' reach plus 0.5 m, and a grid resolution for terrain copies over it (1 cm, coarser
+/// for very large tasks: at most about 4e5 cells).
+struct TaskBox {
+  Eigen::Vector2d lo, hi;
+  double resolution = 0.01;
+};
+TaskBox TaskBoxOf(const Problem& problem);
+
 /// The srbd_phase formulation (thesis ch. 5): builds the NLP for a resolved problem
 /// (nominal values already replaced, see ResolveNominal) and turns a solution back into a
 /// sampled trajectory.
