@@ -5,4 +5,4 @@ terrain: gap
 duration: 2.4
 goal:
   base: {pos: [2.1, 0, nominal]}
-gait: {pattern: walk, steps_per_foot: 4}
+gait: {pattern: walk, steps_per_foot: 4, optimize_timing: true}
