@@ -17,7 +17,7 @@ namespace towr {
 
 namespace {
 constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC §10)
-constexpr int kCheckRounds = 4;      // re-solves after a failed physics check, at most
+constexpr int kCheckRounds = 8;      // re-solves after a failed physics check, at most
 constexpr double kRomCutTol = 0.01;  // [m] box excursions that get a row
 constexpr double kStage0Smoothing = 0.05;  // [m] half-width of stage 0's terrain average
 constexpr int kStage0IterShare = 10;  // stage 0 gets max_iter / 10 iterations (at least
