@@ -20,9 +20,12 @@ constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC 
 constexpr int kCheckRounds = 8;      // re-solves after a failed physics check, at most
 constexpr double kRomCutTol = 0.01;  // [m] box excursions that get a row
 constexpr double kStage0Smoothing = 0.05;  // [m] half-width of stage 0's terrain average
-constexpr int kStage0IterShare = 10;  // stage 0 gets max_iter / 10 iterations (at least
-constexpr int kStage0MinIter = 50;    // 50) and max_cpu_time / 4
-constexpr int kStage0CpuShare = 4;
+// Stage 0 gets max_iter / 10 iterations (at least 50) and max_cpu_time / 2. The iterations
+// are the limit that binds (300 take 17 s on biped_chimney_lr, the slowest measured), so
+// whether stage 0 is used does not depend on the machine's speed (up to ~1.7x slower).
+constexpr int kStage0IterShare = 10;
+constexpr int kStage0MinIter = 50;
+constexpr int kStage0CpuShare = 2;
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 
 /// Appends the values of `add` not yet in `to`. The scans compute a time the same way each
