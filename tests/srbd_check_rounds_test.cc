@@ -82,7 +82,9 @@ TEST(ClearanceExcess, NoneForLiftedSwings) {
       ClearanceExcess(task.formulation.model(), task.formulation.nlp().InitialGuess(), 0.005,
                       100, &deepest);
   EXPECT_TRUE(cuts.empty());
-  EXPECT_LE(deepest, 0.0);  // the guess lifts every swing 10 cm at its middle
+  // `deepest` is the largest depth found, 0 if no point is below the terrain: the guess
+  // lifts every swing 10 cm at its middle.
+  EXPECT_EQ(deepest, 0.0);
 }
 
 TEST(ClearanceExcess, FindsASwingThroughTheGround) {
@@ -111,10 +113,11 @@ TEST(ClearanceExcess, FindsASwingThroughTheGround) {
     m.motion[0].EvaluatePiece(x, c.segment, c.fraction, e);
     EXPECT_GT(-e.value[0].z(), 0.005);  // every cut is deeper than the tolerance
   }
+  // The node itself has a terrain row: the cuts next to it are one scan step inside.
   EXPECT_EQ(cuts[1].segment, s0);
-  EXPECT_DOUBLE_EQ(cuts[1].fraction, 1.0);  // deepest (and last) point of piece s0
+  EXPECT_DOUBLE_EQ(cuts[1].fraction, 0.99);  // deepest (and last) point of piece s0
   EXPECT_EQ(cuts[2].segment, s0 + 1);
-  EXPECT_DOUBLE_EQ(cuts[2].fraction, 0.0);  // deepest (and first) point of piece s0 + 1
+  EXPECT_DOUBLE_EQ(cuts[2].fraction, 0.01);  // deepest (and first) point of piece s0 + 1
   // The swing_clearance set gains one row per cut, valued at the foot's height there.
   SrbdPhaseFormulation::Options o;
   o.extra_clearance = cuts;
@@ -131,7 +134,7 @@ TEST(ClearanceExcess, FindsASwingThroughTheGround) {
     m.motion[0].EvaluatePiece(x, cuts[r].segment, cuts[r].fraction, e);
     EXPECT_NEAR(g[n + r], e.value[0].z(), 1e-12);
   }
-  EXPECT_NEAR(g.minCoeff(), -0.1, 1e-9);
+  EXPECT_NEAR(g.minCoeff(), -0.1, 1e-4);  // one scan step from the node, 0.1 m deep
 }
 
 TEST(DynamicsExcess, CutsEveryPieceWhereTheResidualIsAboveTheLimit) {

@@ -182,24 +182,31 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // or a swing that meets one is not told where to go; on the smoothed copy they are ramps
   // of 10 cm. The thesis models its gap as a parabola for the same reason (5.5.1.2).
   SolverResult zero;
-  const bool smooth_first = p.terrain.type != TerrainType::kFlat;
+  const int stage0_iter = std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare);
+  // Skipped on flat ground (nothing to smooth) and when the budget is too small to share.
+  const bool smooth_first =
+      p.terrain.type != TerrainType::kFlat && stage0_iter <= p.solver.max_iter / 2;
   if (smooth_first) {
+    // Grid fine enough for the average to smooth (TaskBoxOf coarsens it for large tasks).
     const TaskBox box = TaskBoxOf(p);
-    const EnvelopeTerrain smoothed(*terrain, box.lo, box.hi, box.resolution, 0.0,
+    const EnvelopeTerrain smoothed(*terrain, box.lo, box.hi,
+                                   std::min(box.resolution, 0.5 * kStage0Smoothing), 0.0,
                                    kStage0Smoothing);
     SrbdPhaseFormulation stage0(p, smoothed, schedule, relaxed_options);
+    // The variables do not depend on the terrain (only their initial values do), so the
+    // stage-0 solution is a point of the stage-1 problem.
     // A try with a small share of the budget: where the smoothed problem is not solved
     // quickly (biped_chimney_lr: 1416 iterations), stage 1 starts from the usual guess.
     SolverOptions opt0 = opt;
-    opt0.max_iter = std::min(p.solver.max_iter,
-                             std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare));
+    opt0.max_iter = stage0_iter;
     opt0.max_cpu_time = p.solver.max_cpu_time / kStage0CpuShare;
     zero = SolveTask(stage0.nlp(), opt0, progress, p);
     if (zero.converged) relaxed.nlp().SetInitialGuess(zero.x);
     opt.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - zero.cpu_time_s);
     opt.max_iter = std::max(1, p.solver.max_iter - zero.iterations);
   }
-  // An interrupt during stage 0 ends the solve there (reported as interrupted).
+  // An interrupt during stage 0 ends the solve there (reported as interrupted; the written
+  // iterate is then one of the smoothed-terrain problem).
   const bool stopped = smooth_first && zero.status == kStatusInterrupted;
   SolverResult first = stopped ? zero : solve(relaxed.nlp());
   if (smooth_first && !stopped) AddEffort(first, zero);

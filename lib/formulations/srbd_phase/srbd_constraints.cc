@@ -912,9 +912,13 @@ std::vector<PiecePoint> ClearanceExcess(const SrbdModel& m, const Eigen::VectorX
         } else if (best_fraction >= 0) {
           // Rows at both ends of the run too: a row at the deepest point alone lets the
           // swing cut into the terrain right next to it in the next solve.
-          for (double f : {first, best_fraction, last})
+          // The piece's end nodes have terrain rows already; a row there would repeat one.
+          const double inner = 1.0 / per_piece;
+          for (double f : {first, best_fraction, last}) {
+            f = std::clamp(f, inner, 1.0 - inner);
             if (std::find(cuts.begin(), cuts.end(), PiecePoint{i, s, f}) == cuts.end())
               cuts.push_back({i, s, f});
+          }
           best_fraction = first = last = -1;
         }
       }

@@ -76,8 +76,9 @@ std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(
 
 /// Where the plan x has a swinging foot more than `tol` [m] below the swing terrain: each
 /// swing piece is scanned at `per_piece` + 1 evenly spaced fractions, and every run of
-/// fractions deeper than `tol` gives its deepest point. The deepest penetration found goes to
-/// `deepest` [m] if given.
+/// fractions deeper than `tol` gives its first, deepest and last point (each moved at least
+/// one scan step inside the piece: its end nodes have terrain rows of their own). The
+/// deepest penetration found goes to `deepest` [m] if given.
 std::vector<PiecePoint> ClearanceExcess(const SrbdModel& m, const Eigen::VectorXd& x, double tol,
                                         int per_piece = 100, double* deepest = nullptr);
 
