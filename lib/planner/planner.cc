@@ -46,6 +46,14 @@ void AddEffort(SolverResult& to, const SolverResult& from) {
   to.eval_time_s += from.eval_time_s;
 }
 
+/// `base` with what the solves in `spent` left of the problem's max_iter and max_cpu_time
+/// (at least 1 iteration and 1 s: a stage that gets nothing still ends cleanly).
+SolverOptions Remaining(SolverOptions base, const Problem& p, const SolverResult& spent) {
+  base.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - spent.cpu_time_s);
+  base.max_iter = std::max(1, p.solver.max_iter - spent.iterations);
+  return base;
+}
+
 /// What a solver status that is not a success means, in a few words ("" if nothing to add).
 std::string ExplainStatus(const std::string& status) {
   if (status == "Infeasible_Problem_Detected") return "the constraints are locally infeasible";
@@ -153,6 +161,34 @@ void CheckPlannable(const Problem& problem) {
                          problem.solver.hessian + "'");
 }
 
+/// Stage 0 of the srbd_phase planner: the stage-1 problem (`options`) on a smoothed copy of
+/// the terrain (heights averaged over +-kStage0Smoothing, a C2 B-spline). Edges, steps and
+/// kinks have no gradient (or a jump) in the real terrain, so a foothold or a swing that
+/// meets one is not told where to go; on the smoothed copy they are ramps of 10 cm. The
+/// thesis models its gap as a parabola for the same reason (5.5.1.2). The variables do not
+/// depend on the terrain (only their initial values do), so the result is a point of the
+/// stage-1 problem. A try with a small share of the budget: where the smoothed problem is
+/// not solved quickly (biped_chimney_lr: 1416 iterations), stage 1 starts from the usual
+/// guess. None on flat ground (nothing to smooth) or when max_iter is too small to share.
+std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terrain& terrain,
+                                                   const ContactSchedule& schedule,
+                                                   const SrbdPhaseFormulation::Options& options,
+                                                   SolverOptions opt,
+                                                   const ProgressCallback& progress) {
+  const int iterations = std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare);
+  if (p.terrain.type == TerrainType::kFlat || iterations > p.solver.max_iter / 2)
+    return std::nullopt;
+  // Grid fine enough for the average to smooth (TaskBoxOf coarsens it for large tasks).
+  const TaskBox box = TaskBoxOf(p);
+  const EnvelopeTerrain smoothed(terrain, box.lo, box.hi,
+                                 std::min(box.resolution, 0.5 * kStage0Smoothing), 0.0,
+                                 kStage0Smoothing);
+  SrbdPhaseFormulation stage0(p, smoothed, schedule, options);
+  opt.max_iter = iterations;
+  opt.max_cpu_time = p.solver.max_cpu_time / kStage0CpuShare;
+  return SolveTask(stage0.nlp(), opt, progress, p);
+}
+
 PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   CheckPlannable(input);
   switch (input.formulation) {
@@ -176,40 +212,16 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   SrbdPhaseFormulation::Options relaxed_options;
   relaxed_options.swing_clearance = false;
   SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);
-  // Stage 0 (any terrain but flat): the stage-1 problem on a smoothed copy of the terrain
-  // (heights averaged over +-kStage0Smoothing, a C2 B-spline), whose plan starts stage 1.
-  // Edges, steps and kinks have no gradient (or a jump) in the real terrain, so a foothold
-  // or a swing that meets one is not told where to go; on the smoothed copy they are ramps
-  // of 10 cm. The thesis models its gap as a parabola for the same reason (5.5.1.2).
-  SolverResult zero;
-  const int stage0_iter = std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare);
-  // Skipped on flat ground (nothing to smooth) and when the budget is too small to share.
-  const bool smooth_first =
-      p.terrain.type != TerrainType::kFlat && stage0_iter <= p.solver.max_iter / 2;
-  if (smooth_first) {
-    // Grid fine enough for the average to smooth (TaskBoxOf coarsens it for large tasks).
-    const TaskBox box = TaskBoxOf(p);
-    const EnvelopeTerrain smoothed(*terrain, box.lo, box.hi,
-                                   std::min(box.resolution, 0.5 * kStage0Smoothing), 0.0,
-                                   kStage0Smoothing);
-    SrbdPhaseFormulation stage0(p, smoothed, schedule, relaxed_options);
-    // The variables do not depend on the terrain (only their initial values do), so the
-    // stage-0 solution is a point of the stage-1 problem.
-    // A try with a small share of the budget: where the smoothed problem is not solved
-    // quickly (biped_chimney_lr: 1416 iterations), stage 1 starts from the usual guess.
-    SolverOptions opt0 = opt;
-    opt0.max_iter = stage0_iter;
-    opt0.max_cpu_time = p.solver.max_cpu_time / kStage0CpuShare;
-    zero = SolveTask(stage0.nlp(), opt0, progress, p);
-    if (zero.converged) relaxed.nlp().SetInitialGuess(zero.x);
-    opt.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - zero.cpu_time_s);
-    opt.max_iter = std::max(1, p.solver.max_iter - zero.iterations);
-  }
+  // Stage 0: the same problem on a smoothed copy of the terrain first (SolveOnSmoothedTerrain).
+  std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
+                                                            relaxed_options, opt, progress);
+  if (zero && zero->converged) relaxed.nlp().SetInitialGuess(zero->x);
+  if (zero) opt = Remaining(opt, p, *zero);
   // An interrupt during stage 0 ends the solve there (reported as interrupted; the written
   // iterate is then one of the smoothed-terrain problem).
-  const bool stopped = smooth_first && zero.status == kStatusInterrupted;
-  SolverResult first = stopped ? zero : solve(relaxed.nlp());
-  if (smooth_first && !stopped) AddEffort(first, zero);
+  const bool stopped = zero && zero->status == kStatusInterrupted;
+  SolverResult first = stopped ? *zero : solve(relaxed.nlp());
+  if (zero && !stopped) AddEffort(first, *zero);
   // Default options: no swing envelope and no swing-ends rows yet; measured, neither makes
   // the benchmark set better as a whole (docs/formulation-srbd-phase.md).
   // swing_clearance.enabled: auto = on unless the terrain is flat (a swing over flat ground
@@ -229,8 +241,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
                            first.cpu_time_s >= p.solver.max_cpu_time;
   if (!out_of_time && full_options.swing_clearance &&
       (!first.converged || full.nlp().MaxViolation(first.x) > opt.constr_viol_tol)) {
-    opt.max_cpu_time = std::max(1.0, p.solver.max_cpu_time - first.cpu_time_s);
-    opt.max_iter = std::max(1, p.solver.max_iter - first.iterations);
+    opt = Remaining(opt, p, first);
     result.solver = solve(full.nlp());
     AddEffort(result.solver, first);
   } else {
@@ -245,9 +256,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // is solved again from itself, with range-of-motion rows where it left a box, banded
   // dynamics rows in the intervals of the dynamics grid whose residual is too large and
   // clearance rows where a swing is below the terrain. At most kCheckRounds, within the time
-  // budget; a round that does not converge is
-  // dropped (the plan before it is reported, with its failed check); a converged round is
-  // kept even if its plan still fails the check (the check then says why).
+  // budget; a round that does not converge is dropped (the plan before it is reported, with
+  // its failed check); a converged round is kept even if its plan still fails the check (the
+  // check then says why).
   SrbdPhaseFormulation* final_formulation = &full;
   std::vector<std::unique_ptr<SrbdPhaseFormulation>> rounds;
   SrbdPhaseFormulation::Options round_options = full_options;
@@ -269,9 +280,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       dyn_cuts = DynamicsExcess(model, result.solver.x,
                                 TimeGrid(p.duration, p.discretization.dt_dynamics),
                                 p.verify.lin_residual_rms, p.verify.ang_residual_rms);
-    const double cpu_left = p.solver.max_cpu_time - result.solver.cpu_time_s;
-    const int iter_left = p.solver.max_iter - result.solver.iterations;
-    if (cpu_left < 1.0 || iter_left < 1) break;
+    if (p.solver.max_cpu_time - result.solver.cpu_time_s < 1.0 ||
+        p.solver.max_iter - result.solver.iterations < 1)
+      break;
     auto extra_rows = [&] {
       return round_options.extra_range_of_motion.size() + round_options.extra_dynamics.size() +
              round_options.extra_clearance.size();
@@ -285,8 +296,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     rounds.push_back(std::make_unique<SrbdPhaseFormulation>(p, *terrain, schedule, round_options));
     SrbdPhaseFormulation& next = *rounds.back();
     next.nlp().SetInitialGuess(result.solver.x);
-    opt.max_cpu_time = cpu_left;
-    opt.max_iter = iter_left;
+    opt = Remaining(opt, p, result.solver);
     SolverResult r = solve(next.nlp());
     if (!r.converged && r.status != kStatusInterrupted) {
       AddEffort(result.solver, r);  // the time spent counts; the plan stays the one checked

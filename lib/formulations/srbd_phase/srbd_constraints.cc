@@ -794,6 +794,28 @@ class PhaseDurationConstraint : public ConstraintSet {
   const SrbdModel& m_;
 };
 
+/// A run of consecutive values above a tolerance: its first, largest and last index.
+struct Run {
+  int first, best, last;
+};
+
+/// The runs of `v` whose values exceed `tol`.
+std::vector<Run> RunsAbove(const std::vector<double>& v, double tol) {
+  std::vector<Run> runs;
+  for (int k = 0; k < static_cast<int>(v.size()); ++k) {
+    if (v[k] <= tol) continue;
+    const bool extends = !runs.empty() && runs.back().last == k - 1;
+    if (!extends) {
+      runs.push_back({k, k, k});
+      continue;
+    }
+    Run& r = runs.back();
+    r.last = k;
+    if (v[k] > v[r.best]) r.best = k;
+  }
+  return runs;
+}
+
 }  // namespace
 
 std::unique_ptr<ConstraintSet> MakeDynamicsConstraint(const SrbdModel& m,
@@ -863,23 +885,11 @@ std::vector<std::pair<double, int>> RangeOfMotionExcess(const SrbdModel& m,
   const Eigen::VectorXd row_excess = (lo - g).cwiseMax(g - hi);
   std::vector<std::pair<double, int>> cuts;
   double largest = 0;
+  std::vector<double> excess(n);
   for (int i = 0; i < m.num_feet(); ++i) {
-    int best = -1;  // grid index of the largest excess in the current run
-    double best_excess = 0;
-    for (int k = 0; k <= n; ++k) {
-      double e = -1;
-      if (k < n) {
-        const int r = 3 * (i * n + k);
-        e = row_excess.segment<3>(r).maxCoeff();
-        largest = std::max(largest, e);
-      }
-      if (e > tol) {
-        if (best < 0 || e > best_excess) best = k, best_excess = e;
-      } else if (best >= 0) {
-        cuts.emplace_back(grid[best], i);
-        best = -1;
-      }
-    }
+    for (int k = 0; k < n; ++k) excess[k] = row_excess.segment<3>(3 * (i * n + k)).maxCoeff();
+    largest = std::max(largest, *std::max_element(excess.begin(), excess.end()));
+    for (const Run& run : RunsAbove(excess, tol)) cuts.emplace_back(grid[run.best], i);
   }
   if (max_excess) *max_excess = largest;
   return cuts;
@@ -890,38 +900,27 @@ std::vector<PiecePoint> ClearanceExcess(const SrbdModel& m, const Eigen::VectorX
   std::vector<PiecePoint> cuts;
   double worst = 0;
   PhaseSpline::PieceEval e;
+  std::vector<double> depth(per_piece + 1);
+  // Rows at the first and last point of a run too: a row at the deepest point alone lets
+  // the swing cut into the terrain right next to it in the next solve. The piece's end
+  // nodes have terrain rows already, so no row goes closer to them than one scan step.
+  const double inner = 1.0 / per_piece;
   for (int i = 0; i < m.num_feet(); ++i) {
     const auto& segs = m.motion[i].segments();
     for (int s = 0; s < static_cast<int>(segs.size()); ++s) {
       if (segs[s].constant) continue;
-      // The current run of fractions deeper than tol: first, deepest and last point.
-      double best_depth = 0, best_fraction = -1, first = -1, last = -1;
-      for (int j = 0; j <= per_piece + 1; ++j) {
-        double depth = -1;
-        const double fraction = static_cast<double>(j) / per_piece;
-        if (j <= per_piece) {
-          m.motion[i].EvaluatePiece(x, s, fraction, e);
-          const Vec3& p = e.value[0];
-          depth = m.SwingTerrain().Height(p.x(), p.y()) - p.z();
-          worst = std::max(worst, depth);
-        }
-        if (depth > tol) {
-          if (first < 0) first = fraction;
-          last = fraction;
-          if (best_fraction < 0 || depth > best_depth) best_depth = depth, best_fraction = fraction;
-        } else if (best_fraction >= 0) {
-          // Rows at both ends of the run too: a row at the deepest point alone lets the
-          // swing cut into the terrain right next to it in the next solve.
-          // The piece's end nodes have terrain rows already; a row there would repeat one.
-          const double inner = 1.0 / per_piece;
-          for (double f : {first, best_fraction, last}) {
-            f = std::clamp(f, inner, 1.0 - inner);
-            if (std::find(cuts.begin(), cuts.end(), PiecePoint{i, s, f}) == cuts.end())
-              cuts.push_back({i, s, f});
-          }
-          best_fraction = first = last = -1;
-        }
+      for (int j = 0; j <= per_piece; ++j) {
+        m.motion[i].EvaluatePiece(x, s, static_cast<double>(j) / per_piece, e);
+        const Vec3& p = e.value[0];
+        depth[j] = m.SwingTerrain().Height(p.x(), p.y()) - p.z();
+        worst = std::max(worst, depth[j]);
       }
+      for (const Run& run : RunsAbove(depth, tol))
+        for (int j : {run.first, run.best, run.last}) {
+          const double f = std::clamp(static_cast<double>(j) / per_piece, inner, 1.0 - inner);
+          if (std::find(cuts.begin(), cuts.end(), PiecePoint{i, s, f}) == cuts.end())
+            cuts.push_back({i, s, f});
+        }
     }
   }
   if (deepest) *deepest = worst;
