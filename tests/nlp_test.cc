@@ -127,5 +127,27 @@ TEST(Nlp, SetInitialGuessClipsToBounds) {
   EXPECT_EQ(nlp.InitialGuess(), Eigen::Vector2d(1, -0.5));
 }
 
+TEST(Nlp, SetVariableBoundsClipsTheGuessAndRejectsBadInput) {
+  Nlp nlp;
+  VariableSet v;
+  v.name = "v";
+  v.initial = Eigen::Vector2d(0.5, 0.5);
+  v.lower = Eigen::Vector2d(-1, -1);
+  v.upper = Eigen::Vector2d(1, 1);
+  nlp.AddVariables(v);
+  nlp.AddConstraint(std::make_unique<CubicConstraint>(false));
+  nlp.Finalize();
+  nlp.SetVariableBounds(1, 0.7, 2.0);
+  Eigen::VectorXd lo, hi;
+  nlp.VariableBounds(lo, hi);
+  EXPECT_EQ(lo, Eigen::Vector2d(-1, 0.7));
+  EXPECT_EQ(hi, Eigen::Vector2d(1, 2.0));
+  EXPECT_EQ(nlp.InitialGuess(), Eigen::Vector2d(0.5, 0.7));  // clipped into the new bounds
+  nlp.SetInitialGuess(Eigen::Vector2d(0, 3));
+  EXPECT_EQ(nlp.InitialGuess(), Eigen::Vector2d(0, 2.0));
+  EXPECT_THROW(nlp.SetVariableBounds(2, 0, 1), std::logic_error);
+  EXPECT_THROW(nlp.SetVariableBounds(0, 1, 0), std::logic_error);
+}
+
 }  // namespace
 }  // namespace towr

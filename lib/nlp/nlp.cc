@@ -56,6 +56,19 @@ void Nlp::SetInitialGuess(const Eigen::VectorXd& x) {
     v.initial = x.segment(v.offset, v.size()).cwiseMax(v.lower).cwiseMin(v.upper);
 }
 
+void Nlp::SetVariableBounds(int var, double lo, double hi) {
+  if (!(lo <= hi)) throw std::logic_error("Nlp::SetVariableBounds: lower bound above upper");
+  for (auto& v : variables_) {
+    if (var < v.offset || var >= v.offset + v.size()) continue;
+    const int k = var - v.offset;
+    v.lower[k] = lo;
+    v.upper[k] = hi;
+    v.initial[k] = std::clamp(v.initial[k], lo, hi);
+    return;
+  }
+  throw std::logic_error("Nlp::SetVariableBounds: no variable " + std::to_string(var));
+}
+
 void Nlp::VariableBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const {
   lo.resize(n_vars_);
   hi.resize(n_vars_);

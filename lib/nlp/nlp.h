@@ -114,6 +114,9 @@ class Nlp {
   /// Replaces the initial guess (size n_variables(); clipped to the bounds), e.g. to start
   /// from the solution of a related NLP with the same variables.
   void SetInitialGuess(const Eigen::VectorXd& x);
+  /// Changes the bounds of global variable `var` (the Jacobian pattern does not depend on
+  /// them); the initial guess is clipped to the new bounds.
+  void SetVariableBounds(int var, double lo, double hi);
   void VariableBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const;
   void ConstraintBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const;
   double Objective(const Eigen::VectorXd& x) const;

@@ -6,6 +6,7 @@
 
 #include "formulations/srbd_phase/srbd_constraints.h"
 #include "math/euler_zyx.h"
+#include "terrain/foothold_regions.h"
 #include "terrain/terrain_envelope.h"
 
 namespace towr {
@@ -153,6 +154,33 @@ TaskBox TaskBoxOf(const Problem& problem) {
   return box;
 }
 
+std::vector<VariableBound> EvenGroundBounds(const SrbdModel& m, const Eigen::VectorXd& x,
+                                            const TaskBox& box) {
+  constexpr double kEdgeSlope = 10.0;    // a face steeper than atan(10) = 84 deg is an edge
+  constexpr double kEdgeMargin = 0.04;   // [m] footholds keep this far from edges
+  constexpr double kRegionReach = 1.0;   // [m] a region side farther than this is left open
+  constexpr double kRegionSearch = 0.1;  // [m] how far a foothold at an edge may be moved
+  constexpr double kLevelTol = 0.05;     // [m] ... to ground of its own height
+  std::vector<VariableBound> bounds;
+  const FootholdRegions regions(m.terrain, box.lo, box.hi, box.resolution, kEdgeSlope,
+                                kEdgeMargin);
+  if (!regions.has_edges()) return bounds;
+  for (int i = 0; i < m.num_feet(); ++i)
+    for (int k = 1; k < m.motion[i].num_phases(); ++k) {
+      if (!m.IsStance(i, k)) continue;
+      const int var = m.motion[i].nodes()[m.StanceNode(i, k)].pos_var;
+      const Eigen::Vector2d q = x.segment<2>(var);
+      auto r = regions.Around(q, x[var + 2], kRegionReach, kRegionSearch, kLevelTol);
+      if (!r) continue;
+      if (!regions.Blocked(q)) {  // on even ground: the region holds q itself
+        r->lo = r->lo.cwiseMin(q);
+        r->hi = r->hi.cwiseMax(q);
+      }
+      for (int d = 0; d < 2; ++d) bounds.push_back({var + d, r->lo[d], r->hi[d]});
+    }
+  return bounds;
+}
+
 SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
                                            const ContactSchedule& schedule, Options options)
     : problem_(problem),
@@ -162,8 +190,11 @@ SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain
   if (options_.swing_envelope) {
     // 1 cm grid (coarser for very large tasks), 1 cm smoothing, dilation = smoothing + 2 cells.
     const TaskBox box = TaskBoxOf(problem);
+    const double dilation = options_.swing_envelope_dilation > 0
+                                ? options_.swing_envelope_dilation
+                                : 3 * box.resolution;
     envelope_ = std::make_unique<EnvelopeTerrain>(terrain, box.lo, box.hi, box.resolution,
-                                                  3 * box.resolution, box.resolution);
+                                                  dilation, box.resolution);
     model_->swing_terrain = envelope_.get();
   }
   AddVariables();

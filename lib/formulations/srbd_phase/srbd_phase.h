@@ -18,6 +18,23 @@ struct TaskBox {
 };
 TaskBox TaskBoxOf(const Problem& problem);
 
+/// A bound lo <= x[var] <= hi on one decision variable.
+struct VariableBound {
+  int var;
+  double lo, hi;
+};
+
+/// Bounds that keep every stance foothold of plan x (but the initial ones, which are fixed)
+/// on the even ground it stands on: the rectangle around it, within `box`, that is free of
+/// edges (faces steeper than 84 deg, or jumps) and of a 4 cm margin along them
+/// (FootholdRegions). A foothold closer than that to an edge is moved to the nearest even
+/// ground within 10 cm on its own level (within 5 cm of its height), never across the edge.
+/// The stance row p_z = h(p_xy) has no gradient on a tread or a block top, so a foothold that
+/// slides over an edge is not told to come back, and one right at a riser leaves the swing
+/// no room to clear it. Empty on terrain without edges.
+std::vector<VariableBound> EvenGroundBounds(const SrbdModel& model, const Eigen::VectorXd& x,
+                                            const TaskBox& box);
+
 /// The srbd_phase formulation (thesis ch. 5): builds the NLP for a resolved problem
 /// (nominal values already replaced, see ResolveNominal) and turns a solution back into a
 /// sampled trajectory.
@@ -36,6 +53,8 @@ class SrbdPhaseFormulation {
     /// instead of the terrain itself: steps and edges become smooth ramps with informative
     /// gradients. Stance feet always stand on the terrain itself.
     bool swing_envelope = false;
+    /// [m] how far before an edge the envelope's ramp starts (0: 3 grid cells).
+    double swing_envelope_dilation = 0;
     /// Lift-off and touch-down accelerations point out of the terrain (swing_ends). Off in
     /// the planner for now: it lets anymal_block converge (199 iterations, 6 cm penetration
     /// left) but pushes anymal_slope's angular residual over the limit (3.68 rad/s^2).

@@ -1,0 +1,138 @@
+#include "terrain/foothold_regions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace towr {
+namespace {
+
+/// (nx+1) x (ny+1) prefix sums of a row-major nx x ny flag grid.
+std::vector<int> PrefixSums(const std::vector<char>& flag, int nx, int ny) {
+  std::vector<int> s(static_cast<size_t>(nx + 1) * (ny + 1), 0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      s[static_cast<size_t>(j + 1) * (nx + 1) + i + 1] =
+          flag[static_cast<size_t>(j) * nx + i] + s[static_cast<size_t>(j) * (nx + 1) + i + 1] +
+          s[static_cast<size_t>(j + 1) * (nx + 1) + i] - s[static_cast<size_t>(j) * (nx + 1) + i];
+  return s;
+}
+
+/// Sum of a flag grid over [i0, i1] x [j0, j1] from its prefix sums (indices already clipped).
+int BoxSum(const std::vector<int>& s, int nx, int i0, int i1, int j0, int j1) {
+  if (i0 > i1 || j0 > j1) return 0;
+  const size_t w = nx + 1;
+  return s[(j1 + 1) * w + i1 + 1] - s[j0 * w + i1 + 1] - s[(j1 + 1) * w + i0] + s[j0 * w + i0];
+}
+
+}  // namespace
+
+FootholdRegions::FootholdRegions(const Terrain& terrain, Eigen::Vector2d lo, Eigen::Vector2d hi,
+                                 double resolution, double edge_slope, double margin)
+    : origin_(lo), res_(resolution) {
+  nx_ = std::max(2, static_cast<int>(std::ceil((hi.x() - lo.x()) / res_)) + 1);
+  ny_ = std::max(2, static_cast<int>(std::ceil((hi.y() - lo.y()) / res_)) + 1);
+  h_.resize(static_cast<size_t>(nx_) * ny_);
+  std::vector<double>& h = h_;
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i)
+      h[static_cast<size_t>(j) * nx_ + i] = terrain.Height(lo.x() + i * res_, lo.y() + j * res_);
+  const double jump = edge_slope * res_;
+  std::vector<char> edge(h.size(), 0);
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      const size_t c = static_cast<size_t>(j) * nx_ + i;
+      if (i + 1 < nx_ && std::abs(h[c + 1] - h[c]) > jump) edge[c] = edge[c + 1] = 1;
+      if (j + 1 < ny_ && std::abs(h[c + nx_] - h[c]) > jump) edge[c] = edge[c + nx_] = 1;
+    }
+  has_edges_ = std::find(edge.begin(), edge.end(), 1) != edge.end();
+  const std::vector<int> edge_sum = PrefixSums(edge, nx_, ny_);
+  const int k = static_cast<int>(std::ceil(margin / res_ - 1e-9));
+  std::vector<char> blocked(h.size(), 0);
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i)
+      blocked[static_cast<size_t>(j) * nx_ + i] =
+          BoxSum(edge_sum, nx_, std::max(0, i - k), std::min(nx_ - 1, i + k), std::max(0, j - k),
+                 std::min(ny_ - 1, j + k)) > 0;
+  sum_ = PrefixSums(blocked, nx_, ny_);
+}
+
+int FootholdRegions::CountBlocked(int i0, int i1, int j0, int j1) const {
+  return BoxSum(sum_, nx_, std::max(0, i0), std::min(nx_ - 1, i1), std::max(0, j0),
+                std::min(ny_ - 1, j1));
+}
+
+bool FootholdRegions::Blocked(const Eigen::Vector2d& q) const {
+  const int i = static_cast<int>(std::lround((q.x() - origin_.x()) / res_));
+  const int j = static_cast<int>(std::lround((q.y() - origin_.y()) / res_));
+  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return false;
+  return CountBlocked(i, i, j, j) > 0;
+}
+
+std::optional<FootholdRegions::Box> FootholdRegions::Around(const Eigen::Vector2d& q,
+                                                            double level, double reach,
+                                                            double search,
+                                                            double height_tol) const {
+  const int qi = static_cast<int>(std::lround((q.x() - origin_.x()) / res_));
+  const int qj = static_cast<int>(std::lround((q.y() - origin_.y()) / res_));
+  if (qi < 0 || qj < 0 || qi >= nx_ || qj >= ny_) return std::nullopt;
+  // Start sample: q, or the nearest unblocked sample within `search` (ring by ring) on the
+  // foot's level.
+  int si = -1, sj = -1;
+  const int rings = static_cast<int>(std::ceil(search / res_));
+  for (int r = 0; r <= rings && si < 0; ++r) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int j = qj - r; j <= qj + r; ++j)
+      for (int i = qi - r; i <= qi + r; ++i) {
+        if (std::max(std::abs(i - qi), std::abs(j - qj)) != r) continue;
+        if (i < 0 || j < 0 || i >= nx_ || j >= ny_ || CountBlocked(i, i, j, j) > 0) continue;
+        if (std::abs(h_[static_cast<size_t>(j) * nx_ + i] - level) > height_tol) continue;
+        const double d = std::hypot(i - qi, j - qj);
+        if (d < best) best = d, si = i, sj = j;
+      }
+  }
+  if (si < 0) return std::nullopt;
+  // Grow one step per side in turn while the new strip is unblocked, inside the grid and
+  // within `reach` of q.
+  const int n_reach = static_cast<int>(std::floor(reach / res_));
+  int i0 = si, i1 = si, j0 = sj, j1 = sj;
+  bool open[4] = {false, false, false, false};  // -x, +x, -y, +y reached `reach`
+  for (bool grew = true; grew;) {
+    grew = false;
+    auto try_grow = [&](int side) {
+      if (open[side]) return;
+      int a0 = i0, a1 = i1, b0 = j0, b1 = j1;  // the strip one step beyond the side
+      switch (side) {
+        case 0: a0 = a1 = i0 - 1; break;
+        case 1: a0 = a1 = i1 + 1; break;
+        case 2: b0 = b1 = j0 - 1; break;
+        default: b0 = b1 = j1 + 1; break;
+      }
+      // The grid's border is not an edge: the side is left open there.
+      if (a0 < 0 || b0 < 0 || a1 >= nx_ || b1 >= ny_) {
+        open[side] = true;
+        return;
+      }
+      if (CountBlocked(a0, a1, b0, b1) > 0) return;
+      switch (side) {
+        case 0: --i0; break;
+        case 1: ++i1; break;
+        case 2: --j0; break;
+        default: ++j1; break;
+      }
+      grew = true;
+      const int extent = side == 0 ? qi - i0 : side == 1 ? i1 - qi : side == 2 ? qj - j0 : j1 - qj;
+      if (extent >= n_reach) open[side] = true;
+    };
+    for (int side = 0; side < 4; ++side) try_grow(side);
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  Box box;
+  box.lo = Eigen::Vector2d(open[0] ? -inf : origin_.x() + i0 * res_,
+                           open[2] ? -inf : origin_.y() + j0 * res_);
+  box.hi = Eigen::Vector2d(open[1] ? inf : origin_.x() + i1 * res_,
+                           open[3] ? inf : origin_.y() + j1 * res_);
+  return box;
+}
+
+}  // namespace towr

@@ -1,0 +1,55 @@
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "terrain/terrain.h"
+
+namespace towr {
+
+/// Where a stance foot may stand: the ground of a terrain minus its near-vertical faces (the
+/// block's ramp, stair risers, the walls of a gap) and a margin around them. Built
+/// numerically, so it works for every Terrain, analytic or height map:
+///   1. h sampled on a grid of spacing `resolution` [m] over the rectangle [lo, hi],
+///   2. a sample is an *edge* if h changes by more than `edge_slope` x resolution to a
+///      neighbouring sample (a face steeper than atan(edge_slope), or a jump),
+///   3. a sample is *blocked* if an edge lies within `margin` [m] of it (square window).
+/// Around a point, Around() grows the largest axis-aligned rectangle of unblocked samples
+/// (greedily, one grid step per side in turn); the planner uses it as bounds of a foothold, so
+/// that a stance foot stays on one even piece of ground where its height row has a useful
+/// gradient, and the swings to and from it have room to clear the edge.
+class FootholdRegions {
+ public:
+  struct Box {
+    Eigen::Vector2d lo, hi;   ///< [m] corners; +-infinity on a side that reached `reach`
+  };
+
+  FootholdRegions(const Terrain& terrain, Eigen::Vector2d lo, Eigen::Vector2d hi,
+                  double resolution, double edge_slope, double margin);
+
+  /// Whether any edge lies in the rectangle (if not, Around() never bounds anything).
+  bool has_edges() const { return has_edges_; }
+
+  /// The rectangle of even ground around q, each side at most `reach` [m] from q (a side
+  /// that gets there is left open: +-infinity). If q itself is blocked (next to an edge),
+  /// the rectangle grows from the nearest unblocked sample within `search` [m] whose height
+  /// is within `height_tol` [m] of `level` (the foot's height: the same tread, not the ground
+  /// across the edge); nullopt if there is none, or q lies outside the grid.
+  std::optional<Box> Around(const Eigen::Vector2d& q, double level, double reach, double search,
+                            double height_tol) const;
+
+  /// Whether the sample nearest to q is blocked (outside the grid: false).
+  bool Blocked(const Eigen::Vector2d& q) const;
+
+ private:
+  /// Number of blocked samples in [i0, i1] x [j0, j1] (inclusive, clipped to the grid).
+  int CountBlocked(int i0, int i1, int j0, int j1) const;
+
+  Eigen::Vector2d origin_;
+  double res_;
+  int nx_ = 0, ny_ = 0;
+  bool has_edges_ = false;
+  std::vector<double> h_;  ///< nx x ny heights, row-major (j * nx + i)
+  std::vector<int> sum_;   ///< (nx+1) x (ny+1) prefix sums of the blocked flags
+};
+
+}  // namespace towr

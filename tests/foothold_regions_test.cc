@@ -1,0 +1,128 @@
+// FootholdRegions (even ground next to edges) and EvenGroundBounds, the bounds that keep the
+// stance footholds of the planner's stage-1 plan on their treads in the later stages.
+#include "terrain/foothold_regions.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "formulations/srbd_phase/srbd_phase.h"
+#include "test_problems.h"
+
+namespace towr {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::unique_ptr<Terrain> Shape(TerrainType type) { return MakeTerrain(DefaultTerrainConfig(type)); }
+
+// The stairs: 0.2 m on [1.0, 1.4), 0.4 m on [1.4, 2.4), 0 beyond. 1 cm grid, 4 cm margin.
+FootholdRegions StairRegions(const Terrain& stairs) {
+  return FootholdRegions(stairs, {0, -1}, {3, 1}, 0.01, 10.0, 0.04);
+}
+
+TEST(FootholdRegions, ATreadMinusItsMargins) {
+  const auto stairs = Shape(TerrainType::kStairs);
+  const FootholdRegions r = StairRegions(*stairs);
+  ASSERT_TRUE(r.has_edges());
+  // The middle of the first tread: the region spans it, 5-6 cm short of both risers (the
+  // edge samples are the two next to each jump, the margin is 4 samples beyond them), and is
+  // open along y (no edge there).
+  const auto box = r.Around({1.2, 0.0}, 0.2, 1.0, 0.1, 0.05);
+  ASSERT_TRUE(box);
+  EXPECT_NEAR(box->lo.x(), 1.05, 1e-9);
+  EXPECT_NEAR(box->hi.x(), 1.34, 1e-9);
+  EXPECT_EQ(box->lo.y(), -kInf);
+  EXPECT_EQ(box->hi.y(), kInf);
+  EXPECT_FALSE(r.Blocked({1.2, 0.0}));
+  EXPECT_TRUE(r.Blocked({1.37, 0.0}));
+  EXPECT_TRUE(r.Blocked({1.42, 0.0}));
+}
+
+TEST(FootholdRegions, AFootAtAnEdgeMovesBackOnItsOwnLevel) {
+  const auto stairs = Shape(TerrainType::kStairs);
+  const FootholdRegions r = StairRegions(*stairs);
+  // 5 mm before the drop at x = 2.4, on the top tread (0.4 m): the nearest even ground is
+  // 5.5 cm beyond the drop (at 0 m) or 5.5 cm back on the tread; the region is the tread's.
+  const auto top = r.Around({2.395, 0.0}, 0.4, 1.0, 0.1, 0.05);
+  ASSERT_TRUE(top);
+  EXPECT_NEAR(top->hi.x(), 2.34, 1e-9);
+  EXPECT_NEAR(top->lo.x(), 1.45, 1e-9);
+  // The same point seen from the ground after the drop (a foot that stands at 0 m there):
+  // the region is the ground beyond it.
+  const auto below = r.Around({2.395, 0.0}, 0.0, 1.0, 0.1, 0.05);
+  ASSERT_TRUE(below);
+  EXPECT_NEAR(below->lo.x(), 2.45, 1e-9);
+  EXPECT_EQ(below->hi.x(), kInf);  // the grid's border is not an edge
+  // No ground at 0.3 m within 10 cm: no region.
+  EXPECT_FALSE(r.Around({2.395, 0.0}, 0.3, 1.0, 0.1, 0.05));
+}
+
+TEST(FootholdRegions, NoEdgesOnFlatGroundOrSlopes) {
+  // The slope (35 deg, kinks at 1, 2 and 3 m) and the chimney walls (slope 3 = 72 deg) are
+  // not edges; the block's riser (0.5 m over 3 cm, 86 deg) is.
+  for (TerrainType t : {TerrainType::kFlat, TerrainType::kSlope}) {
+    const auto terrain = Shape(t);
+    EXPECT_FALSE(FootholdRegions(*terrain, {0, -1}, {4, 1}, 0.01, 10.0, 0.04).has_edges());
+  }
+  const auto block = Shape(TerrainType::kBlock);
+  const FootholdRegions r(*block, {0, -1}, {4, 1}, 0.01, 10.0, 0.04);
+  EXPECT_TRUE(r.has_edges());
+  EXPECT_TRUE(r.Blocked({0.72, 0}));
+  EXPECT_FALSE(r.Blocked({0.85, 0}));
+  EXPECT_FALSE(r.Blocked({0.6, 0}));
+}
+
+TEST(EvenGroundBounds, KeepStanceFootholdsOnTheirTreads) {
+  // HyQ walking up the stairs: every stance foothold but the initial ones gets xy bounds; a
+  // foothold moved to 5 mm before a riser on the lower ground is bounded back on that ground
+  // and a foothold on even ground lies inside its bounds.
+  Problem p = testing::TestProblem("hyq", TerrainType::kStairs, 2.0, 1.2, "walk", 2, false);
+  const auto terrain = MakeTerrain(p.terrain);
+  SrbdPhaseFormulation f(p, *terrain, p.gait.phases, SrbdPhaseFormulation::Options{});
+  const SrbdModel& m = f.model();
+  Eigen::VectorXd x = f.nlp().InitialGuess();
+  int stances = 0;
+  for (int i = 0; i < m.num_feet(); ++i)
+    for (int k = 1; k < m.motion[i].num_phases(); ++k) stances += m.IsStance(i, k);
+  // Foot LF's first stance after its first swing: at x = 0.995, z = 0 (just before the riser).
+  const int k = m.IsStance(0, 1) ? 1 : 2;
+  const int moved = m.motion[0].nodes()[m.StanceNode(0, k)].pos_var;
+  x[moved] = 0.995;
+  x[moved + 2] = 0.0;
+  const std::vector<VariableBound> bounds = EvenGroundBounds(m, x, TaskBoxOf(p));
+  EXPECT_EQ(static_cast<int>(bounds.size()), 2 * stances);
+  const TaskBox box = TaskBoxOf(p);
+  const FootholdRegions regions(*terrain, box.lo, box.hi, box.resolution, 10.0, 0.04);
+  bool found = false;
+  for (const VariableBound& b : bounds) {
+    EXPECT_LE(b.lo, b.hi);
+    if (b.var == moved) {
+      found = true;
+      // 4-6 cm before the riser (the task's grid is not aligned with it), on the lower ground.
+      EXPECT_NEAR(b.hi, 0.95, 0.011);
+      EXPECT_LT(b.lo, 0.5);
+    }
+  }
+  // Bounds come in (x, y) pairs; a foothold on even ground lies inside its own.
+  for (size_t j = 0; j + 1 < bounds.size(); j += 2) {
+    const int v = bounds[j].var;
+    ASSERT_EQ(bounds[j + 1].var, v + 1);
+    const Eigen::Vector2d q = x.segment<2>(v);
+    if (regions.Blocked(q)) continue;
+    EXPECT_LE(bounds[j].lo, q.x());
+    EXPECT_GE(bounds[j].hi, q.x());
+    EXPECT_LE(bounds[j + 1].lo, q.y());
+    EXPECT_GE(bounds[j + 1].hi, q.y());
+  }
+  EXPECT_TRUE(found);
+  // A flat copy of the task has no edges: no bounds.
+  Problem flat = testing::TestProblem("hyq", TerrainType::kFlat, 2.0, 1.2, "walk", 2, false);
+  const auto plane = MakeTerrain(flat.terrain);
+  SrbdPhaseFormulation g(flat, *plane, flat.gait.phases, SrbdPhaseFormulation::Options{});
+  EXPECT_TRUE(EvenGroundBounds(g.model(), g.nlp().InitialGuess(), TaskBoxOf(flat)).empty());
+}
+
+}  // namespace
+}  // namespace towr
