@@ -27,6 +27,16 @@ constexpr int kStage0IterShare = 10;
 constexpr int kStage0MinIter = 50;
 constexpr int kStage0CpuShare = 2;
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
+// [m] Once a round adds clearance rows, the swings of that round and the later ones stay
+// above an upper envelope of the terrain that rises this far before every edge (Check rounds
+// in docs/formulation-srbd-phase.md).
+constexpr double kRoundEnvelopeDilation = 0.03;
+
+/// Sets the bounds of each listed variable (the variables of all srbd_phase NLPs of one task
+/// are the same, whatever their constraint options).
+void ApplyBounds(Nlp& nlp, const std::vector<VariableBound>& bounds) {
+  for (const VariableBound& b : bounds) nlp.SetVariableBounds(b.var, b.lo, b.hi);
+}
 
 /// Appends the values of `add` not yet in `to`. The scans compute a time the same way each
 /// round, so a round that fails where the previous one did yields the identical value, which
@@ -232,6 +242,14 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       mode == SwingClearanceConfig::Mode::kOn ||
       (mode == SwingClearanceConfig::Mode::kAuto && p.terrain.type != TerrainType::kFlat);
   SrbdPhaseFormulation full(p, *terrain, schedule, full_options);
+  // Stage 2 and the check rounds keep the stance footholds of a converged stage-1 plan on
+  // the even ground they stand on (EvenGroundBounds): without, anymal_stairs' last front
+  // footholds slid over the drop at x = 2.4 while the clearance rows lifted the swings, and
+  // nothing on the flat tread tells them to come back.
+  const std::vector<VariableBound> even_ground =
+      first.converged ? EvenGroundBounds(relaxed.model(), first.x, TaskBoxOf(p))
+                      : std::vector<VariableBound>{};
+  ApplyBounds(full.nlp(), even_ground);
   full.nlp().SetInitialGuess(first.x);
   result.solver = first;
   // Stage 2 runs unless stage 1 already clears the terrain, or used up the time budget (a
@@ -255,7 +273,11 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // rows is too large, or because a swing cuts into the terrain between the clearance samples,
   // is solved again from itself, with range-of-motion rows where it left a box, banded
   // dynamics rows in the intervals of the dynamics grid whose residual is too large and
-  // clearance rows where a swing is below the terrain. At most kCheckRounds, within the time
+  // clearance rows where a swing is below the terrain; from the first round with clearance
+  // rows on, the swings stay above an envelope of the terrain that rises 3 cm before each
+  // edge, so that a swing cannot cut a riser's corner between two samples less than that
+  // apart in xy (rows at the cut alone let the next plan cut in next to them: anymal_stairs
+  // went 10.3 -> 8.8 cm and ran out of time). At most kCheckRounds, within the time
   // budget; a round that does not converge is dropped (the plan before it is reported, with
   // its failed check); a converged round is kept even if its plan still fails the check (the
   // check then says why).
@@ -291,10 +313,15 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     AppendMissing(round_options.extra_range_of_motion, rom_cuts);
     AppendMissing(round_options.extra_dynamics, dyn_cuts);
     AppendMissing(round_options.extra_clearance, clearance_cuts);
+    if (!clearance_cuts.empty()) {
+      round_options.swing_envelope = true;
+      round_options.swing_envelope_dilation = kRoundEnvelopeDilation;
+    }
     if (extra_rows() == rows_before)
       break;  // nothing new to add: the same problem again would end the same way
     rounds.push_back(std::make_unique<SrbdPhaseFormulation>(p, *terrain, schedule, round_options));
     SrbdPhaseFormulation& next = *rounds.back();
+    ApplyBounds(next.nlp(), even_ground);
     next.nlp().SetInitialGuess(result.solver.x);
     opt = Remaining(opt, p, result.solver);
     SolverResult r = solve(next.nlp());
