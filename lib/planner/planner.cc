@@ -225,7 +225,14 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // Stage 0: the same problem on a smoothed copy of the terrain first (SolveOnSmoothedTerrain).
   std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
                                                             relaxed_options, opt, progress);
-  if (zero && zero->converged) relaxed.nlp().SetInitialGuess(zero->x);
+  // A converged stage-0 plan starts stage 1, its stance footholds kept on the even ground
+  // they stand on (EvenGroundBounds, below): on the smoothed copy a foothold can stand on
+  // the ramp that replaces an edge, which on the real terrain is a riser or a rim (the
+  // thesis' gap as a 5 m deep parabola: stage 1 then hit the CPU limit; 21 iterations with).
+  if (zero && zero->converged) {
+    ApplyBounds(relaxed.nlp(), EvenGroundBounds(relaxed.model(), zero->x, TaskBoxOf(p)));
+    relaxed.nlp().SetInitialGuess(zero->x);
+  }
   if (zero) opt = Remaining(opt, p, *zero);
   // An interrupt during stage 0 ends the solve there (reported as interrupted; the written
   // iterate is then one of the smoothed-terrain problem).
