@@ -22,10 +22,9 @@ function(towr_e2e_solve timeout)
   endforeach()
 endfunction()
 
-# Public srbd_phase problems. Those that do not converge yet are listed in docs/status.md and
-# are not registered here until they do (issue 2 stays open for them).
+# All public srbd_phase problems (docs/status.md).
 set(E2E_PROBLEMS hopper_flat biped_walk_flat hyq_walk_flat hyq_trot_flat anymal_flat anymal_slope
-    hopper_chimney biped_chimney_lr anymal_block anymal_gap anymal_stairs)
+    hopper_chimney biped_chimney_lr anymal_block anymal_gap anymal_stairs gap_biped)
 # Height-map terrains (issue 3, terrains/).
 list(APPEND E2E_PROBLEMS heightmap_rough heightmap_stones heightmap_ledge heightmap_hills)
 towr_e2e_solve(600 ${E2E_PROBLEMS})
