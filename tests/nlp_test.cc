@@ -113,30 +113,28 @@ TEST(Nlp, MostViolatedRowNamesSetRowAndAmount) {
   EXPECT_LT(w.violation, 1e-15) << w.set;
 }
 
-TEST(Nlp, SetInitialGuessClipsToBounds) {
-  Nlp nlp;
+/// Two variables in [-1, 1] starting at `initial`, one cubic row.
+void MakeBoxNlp(Nlp& nlp, const Eigen::Vector2d& initial) {
   VariableSet v;
   v.name = "v";
-  v.initial = Eigen::Vector2d(0, 0);
+  v.initial = initial;
   v.lower = Eigen::Vector2d(-1, -1);
   v.upper = Eigen::Vector2d(1, 1);
   nlp.AddVariables(v);
   nlp.AddConstraint(std::make_unique<CubicConstraint>(false));
   nlp.Finalize();
+}
+
+TEST(Nlp, SetInitialGuessClipsToBounds) {
+  Nlp nlp;
+  MakeBoxNlp(nlp, Eigen::Vector2d(0, 0));
   nlp.SetInitialGuess(Eigen::Vector2d(5, -0.5));
   EXPECT_EQ(nlp.InitialGuess(), Eigen::Vector2d(1, -0.5));
 }
 
 TEST(Nlp, SetVariableBoundsClipsTheGuessAndRejectsBadInput) {
   Nlp nlp;
-  VariableSet v;
-  v.name = "v";
-  v.initial = Eigen::Vector2d(0.5, 0.5);
-  v.lower = Eigen::Vector2d(-1, -1);
-  v.upper = Eigen::Vector2d(1, 1);
-  nlp.AddVariables(v);
-  nlp.AddConstraint(std::make_unique<CubicConstraint>(false));
-  nlp.Finalize();
+  MakeBoxNlp(nlp, Eigen::Vector2d(0.5, 0.5));
   nlp.SetVariableBounds(1, 0.7, 2.0);
   Eigen::VectorXd lo, hi;
   nlp.VariableBounds(lo, hi);
