@@ -27,9 +27,9 @@ TEST(FootholdRegions, ATreadMinusItsMargins) {
   const FootholdRegions r = StairRegions(*stairs);
   ASSERT_TRUE(r.has_edges());
   // The middle of the first tread: the region spans it, 5-6 cm short of both risers (the
-  // edge samples are the two next to each jump, the margin is 4 samples beyond them), and is
-  // open along y (no edge there).
-  const auto box = r.Around({1.2, 0.0}, 0.2, 1.0, 0.1, 0.05);
+  // edge samples are the two next to each jump, the margin is 4 samples beyond them), and
+  // along y (no edge there) it is open once it gets `reach` far.
+  const auto box = r.Around({1.2, 0.0}, 0.2, 0.5, 0.1, 0.05);
   ASSERT_TRUE(box);
   EXPECT_NEAR(box->lo.x(), 1.05, 1e-9);
   EXPECT_NEAR(box->hi.x(), 1.34, 1e-9);
@@ -38,6 +38,16 @@ TEST(FootholdRegions, ATreadMinusItsMargins) {
   EXPECT_FALSE(r.Blocked({1.2, 0.0}));
   EXPECT_TRUE(r.Blocked({1.37, 0.0}));
   EXPECT_TRUE(r.Blocked({1.42, 0.0}));
+  // No sample inside the region is blocked (y: the grid's width).
+  for (double x = box->lo.x(); x <= box->hi.x() + 1e-9; x += 0.01)
+    for (double y = -1.0; y <= 1.0 + 1e-9; y += 0.05)
+      EXPECT_FALSE(r.Blocked({x, y})) << x << ", " << y;
+  // A point on even ground keeps its own region whatever level is asked for (the level
+  // only picks where to start from a blocked point).
+  const auto same = r.Around({1.2, 0.0}, 0.14, 0.5, 0.1, 0.05);
+  ASSERT_TRUE(same);
+  EXPECT_EQ(same->lo, box->lo);
+  EXPECT_EQ(same->hi, box->hi);
 }
 
 TEST(FootholdRegions, AFootAtAnEdgeMovesBackOnItsOwnLevel) {
@@ -60,8 +70,9 @@ TEST(FootholdRegions, AFootAtAnEdgeMovesBackOnItsOwnLevel) {
 }
 
 TEST(FootholdRegions, NoEdgesOnFlatGroundOrSlopes) {
-  // The slope (35 deg, kinks at 1, 2 and 3 m) and the chimney walls (slope 3 = 72 deg) are
-  // not edges; the block's riser (0.5 m over 3 cm, 86 deg) is.
+  // The slope (35 deg, kinks at 1, 2 and 3 m) and the chimney wall (slope 3 = 72 deg) are
+  // not edges; the block's riser (0.5 m over 3 cm, 86 deg) and the chimney's ends (the
+  // tilted plane starts with a jump at x = 1) are.
   for (TerrainType t : {TerrainType::kFlat, TerrainType::kSlope}) {
     const auto terrain = Shape(t);
     EXPECT_FALSE(FootholdRegions(*terrain, {0, -1}, {4, 1}, 0.01, 10.0, 0.04).has_edges());
@@ -72,6 +83,10 @@ TEST(FootholdRegions, NoEdgesOnFlatGroundOrSlopes) {
   EXPECT_TRUE(r.Blocked({0.72, 0}));
   EXPECT_FALSE(r.Blocked({0.85, 0}));
   EXPECT_FALSE(r.Blocked({0.6, 0}));
+  const auto chimney = Shape(TerrainType::kChimney);
+  const FootholdRegions c(*chimney, {0, -1}, {4, 1}, 0.01, 10.0, 0.04);
+  EXPECT_FALSE(c.Blocked({1.75, 0.7}));  // on the wall, 0.6 m up
+  EXPECT_TRUE(c.Blocked({1.0, 0.0}));    // 1.5 m jump at the chimney's start
 }
 
 TEST(EvenGroundBounds, KeepStanceFootholdsOnTheirTreads) {

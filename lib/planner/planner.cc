@@ -249,6 +249,10 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       mode == SwingClearanceConfig::Mode::kOn ||
       (mode == SwingClearanceConfig::Mode::kAuto && p.terrain.type != TerrainType::kFlat);
   SrbdPhaseFormulation full(p, *terrain, schedule, full_options);
+  // Whether the stage-1 plan already solves the full problem, judged on its rows and its
+  // own bounds (the even-ground bounds below are a choice of the planner for the later
+  // stages, not part of what a solution is).
+  const double first_violation = full.nlp().MaxViolation(first.x);
   // Stage 2 and the check rounds keep the stance footholds of a converged stage-1 plan on
   // the even ground they stand on (EvenGroundBounds): without, anymal_stairs' last front
   // footholds slid over the drop at x = 2.4 while the clearance rows lifted the swings, and
@@ -265,12 +269,12 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
                            first.status == kStatusInterrupted ||
                            first.cpu_time_s >= p.solver.max_cpu_time;
   if (!out_of_time && full_options.swing_clearance &&
-      (!first.converged || full.nlp().MaxViolation(first.x) > opt.constr_viol_tol)) {
+      (!first.converged || first_violation > opt.constr_viol_tol)) {
     opt = Remaining(opt, p, first);
     result.solver = solve(full.nlp());
     AddEffort(result.solver, first);
   } else {
-    result.solver.max_violation = full.nlp().MaxViolation(first.x);
+    result.solver.max_violation = first_violation;
     // Out of time with swings still in the ground: not a solution of the full problem.
     if (result.solver.max_violation > opt.constr_viol_tol) result.solver.converged = false;
   }

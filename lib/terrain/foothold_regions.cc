@@ -86,7 +86,8 @@ std::optional<FootholdRegions::Box> FootholdRegions::Around(const Eigen::Vector2
       for (int i = qi - r; i <= qi + r; ++i) {
         if (std::max(std::abs(i - qi), std::abs(j - qj)) != r) continue;
         if (i < 0 || j < 0 || i >= nx_ || j >= ny_ || CountBlocked(i, i, j, j) > 0) continue;
-        if (std::abs(h_[static_cast<size_t>(j) * nx_ + i] - level) > height_tol) continue;
+        if (r > 0 && std::abs(h_[static_cast<size_t>(j) * nx_ + i] - level) > height_tol)
+          continue;
         const double d = std::hypot(i - qi, j - qj);
         if (d < best) best = d, si = i, sj = j;
       }

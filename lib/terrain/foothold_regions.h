@@ -13,14 +13,14 @@ namespace towr {
 ///   2. a sample is an *edge* if h changes by more than `edge_slope` x resolution to a
 ///      neighbouring sample (a face steeper than atan(edge_slope), or a jump),
 ///   3. a sample is *blocked* if an edge lies within `margin` [m] of it (square window).
-/// Around a point, Around() grows the largest axis-aligned rectangle of unblocked samples
+/// Around a point, Around() grows an axis-aligned rectangle of unblocked samples
 /// (greedily, one grid step per side in turn); the planner uses it as bounds of a foothold, so
 /// that a stance foot stays on one even piece of ground where its height row has a useful
 /// gradient, and the swings to and from it have room to clear the edge.
 class FootholdRegions {
  public:
   struct Box {
-    Eigen::Vector2d lo, hi;   ///< [m] corners; +-infinity on a side that reached `reach`
+    Eigen::Vector2d lo, hi;   ///< [m] corners; +-infinity on an open side
   };
 
   FootholdRegions(const Terrain& terrain, Eigen::Vector2d lo, Eigen::Vector2d hi,
@@ -29,10 +29,13 @@ class FootholdRegions {
   /// Whether any edge lies in the rectangle (if not, Around() never bounds anything).
   bool has_edges() const { return has_edges_; }
 
-  /// The rectangle of even ground around q, each side at most `reach` [m] from q (a side
-  /// that gets there is left open: +-infinity). If q itself is blocked (next to an edge),
-  /// the rectangle grows from the nearest unblocked sample within `search` [m] whose height
-  /// is within `height_tol` [m] of `level` (the foot's height: the same tread, not the ground
+  /// A rectangle of even ground around q (grown greedily, one grid step per side in turn);
+  /// a side that gets `reach` [m] from q, or to the grid's border, is left open
+  /// (+-infinity): as a variable bound, a finite side far away only changes Ipopt's barrier
+  /// path (measured: anymal_stairs 233 -> 518 iterations with the sides at q +- 1 m).
+  /// If q itself is blocked (next to an edge), the rectangle grows from
+  /// the nearest unblocked sample in square rings of up to `search` [m] whose height is
+  /// within `height_tol` [m] of `level` (the foot's height: the same tread, not the ground
   /// across the edge); nullopt if there is none, or q lies outside the grid.
   std::optional<Box> Around(const Eigen::Vector2d& q, double level, double reach, double search,
                             double height_tol) const;

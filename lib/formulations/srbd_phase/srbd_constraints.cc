@@ -912,7 +912,7 @@ std::vector<PiecePoint> ClearanceExcess(const SrbdModel& m, const Eigen::VectorX
       for (int j = 0; j <= per_piece; ++j) {
         m.motion[i].EvaluatePiece(x, s, static_cast<double>(j) / per_piece, e);
         const Vec3& p = e.value[0];
-        depth[j] = m.SwingTerrain().Height(p.x(), p.y()) - p.z();
+        depth[j] = m.terrain.Height(p.x(), p.y()) - p.z();
         worst = std::max(worst, depth[j]);
       }
       for (const Run& run : RunsAbove(depth, tol))

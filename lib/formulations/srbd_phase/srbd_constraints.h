@@ -74,7 +74,8 @@ struct PiecePoint {
 std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(
     const SrbdModel& m, int samples, double clearance, const std::vector<PiecePoint>& extra = {});
 
-/// Where the plan x has a swinging foot more than `tol` [m] below the swing terrain: each
+/// Where the plan x has a swinging foot more than `tol` [m] below the terrain itself (what
+/// the check measures, also when the swing rows use an envelope): each
 /// swing piece is scanned at `per_piece` + 1 evenly spaced fractions, and every run of
 /// fractions deeper than `tol` gives its first, deepest and last point (each moved at least
 /// one scan step inside the piece: its end nodes have terrain rows of their own). The

@@ -157,7 +157,9 @@ TaskBox TaskBoxOf(const Problem& problem) {
 std::vector<VariableBound> EvenGroundBounds(const SrbdModel& m, const Eigen::VectorXd& x,
                                             const TaskBox& box) {
   constexpr double kEdgeSlope = 10.0;    // a face steeper than atan(10) = 84 deg is an edge
-  constexpr double kEdgeMargin = 0.04;   // [m] footholds keep this far from edges
+  // [m] footholds keep this far from edges: at least the planner's round envelope dilation
+  // plus smoothing (3 + 1 cm), so that a bounded foothold stands outside the envelope's ramp.
+  constexpr double kEdgeMargin = 0.04;
   constexpr double kRegionReach = 1.0;   // [m] a region side farther than this is left open
   constexpr double kRegionSearch = 0.1;  // [m] how far a foothold at an edge may be moved
   constexpr double kLevelTol = 0.05;     // [m] ... to ground of its own height
@@ -188,11 +190,10 @@ SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain
       options_(options),
       model_(std::make_unique<SrbdModel>(problem, terrain, schedule)) {
   if (options_.swing_envelope) {
-    // 1 cm grid (coarser for very large tasks), 1 cm smoothing, dilation = smoothing + 2 cells.
+    // 1 cm grid (coarser for very large tasks), smoothing one cell; the dilation at least
+    // smoothing + 2 cells, the least with which the envelope is >= the terrain.
     const TaskBox box = TaskBoxOf(problem);
-    const double dilation = options_.swing_envelope_dilation > 0
-                                ? options_.swing_envelope_dilation
-                                : 3 * box.resolution;
+    const double dilation = std::max(options_.swing_envelope_dilation, 3 * box.resolution);
     envelope_ = std::make_unique<EnvelopeTerrain>(terrain, box.lo, box.hi, box.resolution,
                                                   dilation, box.resolution);
     model_->swing_terrain = envelope_.get();

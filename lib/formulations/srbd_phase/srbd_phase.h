@@ -53,7 +53,8 @@ class SrbdPhaseFormulation {
     /// instead of the terrain itself: steps and edges become smooth ramps with informative
     /// gradients. Stance feet always stand on the terrain itself.
     bool swing_envelope = false;
-    /// [m] how far before an edge the envelope's ramp starts (0: 3 grid cells).
+    /// [m] how far before an edge the envelope's ramp starts (at least 3 grid cells, the
+    /// least with which the envelope lies above the terrain).
     double swing_envelope_dilation = 0;
     /// Lift-off and touch-down accelerations point out of the terrain (swing_ends). Off in
     /// the planner for now: it lets anymal_block converge (199 iterations, 6 cm penetration
