@@ -106,10 +106,9 @@ TEST(EvenGroundBounds, KeepStanceFootholdsOnTheirTreads) {
   const int moved = m.motion[0].nodes()[m.StanceNode(0, k)].pos_var;
   x[moved] = 0.995;
   x[moved + 2] = 0.0;
-  const std::vector<VariableBound> bounds = EvenGroundBounds(m, x, TaskBoxOf(p));
+  const FootholdRegions regions = EvenGround(p, *terrain);
+  const std::vector<VariableBound> bounds = EvenGroundBounds(m, x, regions);
   EXPECT_EQ(static_cast<int>(bounds.size()), 2 * stances);
-  const TaskBox box = TaskBoxOf(p);
-  const FootholdRegions regions(*terrain, box.lo, box.hi, box.resolution, 10.0, 0.04);
   bool found = false;
   for (const VariableBound& b : bounds) {
     EXPECT_LE(b.lo, b.hi);
@@ -136,7 +135,8 @@ TEST(EvenGroundBounds, KeepStanceFootholdsOnTheirTreads) {
   Problem flat = testing::TestProblem("hyq", TerrainType::kFlat, 2.0, 1.2, "walk", 2, false);
   const auto plane = MakeTerrain(flat.terrain);
   SrbdPhaseFormulation g(flat, *plane, flat.gait.phases, SrbdPhaseFormulation::Options{});
-  EXPECT_TRUE(EvenGroundBounds(g.model(), g.nlp().InitialGuess(), TaskBoxOf(flat)).empty());
+  EXPECT_TRUE(
+      EvenGroundBounds(g.model(), g.nlp().InitialGuess(), EvenGround(flat, *plane)).empty());
 }
 
 }  // namespace

@@ -222,6 +222,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   SrbdPhaseFormulation::Options relaxed_options;
   relaxed_options.swing_clearance = false;
   SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);
+  // Where stance feet may stand in the later stages (EvenGroundBounds, below).
+  const FootholdRegions even_ground_regions = EvenGround(p, *terrain);
   // Stage 0: the same problem on a smoothed copy of the terrain first (SolveOnSmoothedTerrain).
   std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
                                                             relaxed_options, opt, progress);
@@ -230,7 +232,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // the ramp that replaces an edge, which on the real terrain is a riser or a rim (the
   // thesis' gap as a 5 m deep parabola: stage 1 then hit the CPU limit; 21 iterations with).
   if (zero && zero->converged) {
-    ApplyBounds(relaxed.nlp(), EvenGroundBounds(relaxed.model(), zero->x, TaskBoxOf(p)));
+    ApplyBounds(relaxed.nlp(), EvenGroundBounds(relaxed.model(), zero->x, even_ground_regions));
     relaxed.nlp().SetInitialGuess(zero->x);
   }
   if (zero) opt = Remaining(opt, p, *zero);
@@ -258,7 +260,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // footholds slid over the drop at x = 2.4 while the clearance rows lifted the swings, and
   // nothing on the flat tread tells them to come back.
   const std::vector<VariableBound> even_ground =
-      first.converged ? EvenGroundBounds(relaxed.model(), first.x, TaskBoxOf(p))
+      first.converged ? EvenGroundBounds(relaxed.model(), first.x, even_ground_regions)
                       : std::vector<VariableBound>{};
   ApplyBounds(full.nlp(), even_ground);
   full.nlp().SetInitialGuess(first.x);

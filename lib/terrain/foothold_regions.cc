@@ -33,10 +33,10 @@ FootholdRegions::FootholdRegions(const Terrain& terrain, Eigen::Vector2d lo, Eig
   nx_ = std::max(2, static_cast<int>(std::ceil((hi.x() - lo.x()) / res_)) + 1);
   ny_ = std::max(2, static_cast<int>(std::ceil((hi.y() - lo.y()) / res_)) + 1);
   h_.resize(static_cast<size_t>(nx_) * ny_);
-  std::vector<double>& h = h_;
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i)
-      h[static_cast<size_t>(j) * nx_ + i] = terrain.Height(lo.x() + i * res_, lo.y() + j * res_);
+      h_[static_cast<size_t>(j) * nx_ + i] = terrain.Height(lo.x() + i * res_, lo.y() + j * res_);
+  const std::vector<double>& h = h_;
   const double jump = edge_slope * res_;
   std::vector<char> edge(h.size(), 0);
   for (int j = 0; j < ny_; ++j)
@@ -94,45 +94,39 @@ std::optional<FootholdRegions::Box> FootholdRegions::Around(const Eigen::Vector2
   }
   if (si < 0) return std::nullopt;
   // Grow one step per side in turn while the new strip is unblocked, inside the grid and
-  // within `reach` of q.
+  // within `reach` of q. Sides: 0 = -x, 1 = +x, 2 = -y, 3 = +y; b[side] is the grid index
+  // of that side (i0, i1, j0, j1).
   const int n_reach = static_cast<int>(std::floor(reach / res_));
-  int i0 = si, i1 = si, j0 = sj, j1 = sj;
-  bool open[4] = {false, false, false, false};  // -x, +x, -y, +y reached `reach`
+  int b[4] = {si, si, sj, sj};
+  const int step[4] = {-1, 1, -1, 1};
+  const int centre[4] = {qi, qi, qj, qj};
+  const int size[4] = {nx_, nx_, ny_, ny_};
+  bool open[4] = {false, false, false, false};  // reached `reach` or the grid's border
   for (bool grew = true; grew;) {
     grew = false;
-    auto try_grow = [&](int side) {
-      if (open[side]) return;
-      int a0 = i0, a1 = i1, b0 = j0, b1 = j1;  // the strip one step beyond the side
-      switch (side) {
-        case 0: a0 = a1 = i0 - 1; break;
-        case 1: a0 = a1 = i1 + 1; break;
-        case 2: b0 = b1 = j0 - 1; break;
-        default: b0 = b1 = j1 + 1; break;
-      }
+    for (int side = 0; side < 4; ++side) {
+      if (open[side]) continue;
+      const int next = b[side] + step[side];
       // The grid's border is not an edge: the side is left open there.
-      if (a0 < 0 || b0 < 0 || a1 >= nx_ || b1 >= ny_) {
+      if (next < 0 || next >= size[side]) {
         open[side] = true;
-        return;
+        continue;
       }
-      if (CountBlocked(a0, a1, b0, b1) > 0) return;
-      switch (side) {
-        case 0: --i0; break;
-        case 1: ++i1; break;
-        case 2: --j0; break;
-        default: ++j1; break;
-      }
+      // The strip one step beyond the side: a column (x sides) or a row (y sides).
+      const int blocked = side < 2 ? CountBlocked(next, next, b[2], b[3])
+                                   : CountBlocked(b[0], b[1], next, next);
+      if (blocked > 0) continue;
+      b[side] = next;
       grew = true;
-      const int extent = side == 0 ? qi - i0 : side == 1 ? i1 - qi : side == 2 ? qj - j0 : j1 - qj;
-      if (extent >= n_reach) open[side] = true;
-    };
-    for (int side = 0; side < 4; ++side) try_grow(side);
+      if (step[side] * (next - centre[side]) >= n_reach) open[side] = true;
+    }
   }
   const double inf = std::numeric_limits<double>::infinity();
   Box box;
-  box.lo = Eigen::Vector2d(open[0] ? -inf : origin_.x() + i0 * res_,
-                           open[2] ? -inf : origin_.y() + j0 * res_);
-  box.hi = Eigen::Vector2d(open[1] ? inf : origin_.x() + i1 * res_,
-                           open[3] ? inf : origin_.y() + j1 * res_);
+  box.lo = Eigen::Vector2d(open[0] ? -inf : origin_.x() + b[0] * res_,
+                           open[2] ? -inf : origin_.y() + b[2] * res_);
+  box.hi = Eigen::Vector2d(open[1] ? inf : origin_.x() + b[1] * res_,
+                           open[3] ? inf : origin_.y() + b[3] * res_);
   return box;
 }
 

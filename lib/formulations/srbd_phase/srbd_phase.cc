@@ -6,7 +6,6 @@
 
 #include "formulations/srbd_phase/srbd_constraints.h"
 #include "math/euler_zyx.h"
-#include "terrain/foothold_regions.h"
 #include "terrain/terrain_envelope.h"
 
 namespace towr {
@@ -154,27 +153,30 @@ TaskBox TaskBoxOf(const Problem& problem) {
   return box;
 }
 
-std::vector<VariableBound> EvenGroundBounds(const SrbdModel& m, const Eigen::VectorXd& x,
-                                            const TaskBox& box) {
-  constexpr double kEdgeSlope = 10.0;    // a face steeper than atan(10) = 84 deg is an edge
+FootholdRegions EvenGround(const Problem& problem, const Terrain& terrain) {
+  constexpr double kEdgeSlope = 10.0;  // a face steeper than atan(10) = 84 deg is an edge
   // [m] footholds keep this far from edges: at least the planner's round envelope dilation
   // plus smoothing (3 + 1 cm), so that a bounded foothold stands outside the envelope's ramp.
   constexpr double kEdgeMargin = 0.04;
+  const TaskBox box = TaskBoxOf(problem);
+  return FootholdRegions(terrain, box.lo, box.hi, box.resolution, kEdgeSlope, kEdgeMargin);
+}
+
+std::vector<VariableBound> EvenGroundBounds(const SrbdModel& m, const Eigen::VectorXd& x,
+                                            const FootholdRegions& ground) {
   constexpr double kRegionReach = 1.0;   // [m] a region side farther than this is left open
   constexpr double kRegionSearch = 0.1;  // [m] how far a foothold at an edge may be moved
   constexpr double kLevelTol = 0.05;     // [m] ... to ground of its own height
   std::vector<VariableBound> bounds;
-  const FootholdRegions regions(m.terrain, box.lo, box.hi, box.resolution, kEdgeSlope,
-                                kEdgeMargin);
-  if (!regions.has_edges()) return bounds;
+  if (!ground.has_edges()) return bounds;
   for (int i = 0; i < m.num_feet(); ++i)
     for (int k = 1; k < m.motion[i].num_phases(); ++k) {
       if (!m.IsStance(i, k)) continue;
       const int var = m.motion[i].nodes()[m.StanceNode(i, k)].pos_var;
       const Eigen::Vector2d q = x.segment<2>(var);
-      auto r = regions.Around(q, x[var + 2], kRegionReach, kRegionSearch, kLevelTol);
+      auto r = ground.Around(q, x[var + 2], kRegionReach, kRegionSearch, kLevelTol);
       if (!r) continue;
-      if (!regions.Blocked(q)) {  // on even ground: the region holds q itself
+      if (!ground.Blocked(q)) {  // on even ground: the region holds q itself
         r->lo = r->lo.cwiseMin(q);
         r->hi = r->hi.cwiseMax(q);
       }

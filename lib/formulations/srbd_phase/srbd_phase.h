@@ -5,6 +5,7 @@
 #include "formulations/srbd_phase/srbd_model.h"
 #include "nlp/nlp.h"
 #include "output/trajectory.h"
+#include "terrain/foothold_regions.h"
 #include "terrain/terrain.h"
 
 namespace towr {
@@ -24,16 +25,19 @@ struct VariableBound {
   double lo, hi;
 };
 
+/// The even ground of `terrain` over the task's box (TaskBoxOf, its grid): an edge is a face
+/// steeper than 84 deg or a jump, and no foothold may stand within 4 cm of one.
+FootholdRegions EvenGround(const Problem& problem, const Terrain& terrain);
+
 /// Bounds that keep every stance foothold of plan x (but the initial ones, which are fixed)
-/// on the even ground it stands on: the rectangle around it, within `box`, that is free of
-/// edges (faces steeper than 84 deg, or jumps) and of a 4 cm margin along them
-/// (FootholdRegions). A foothold closer than that to an edge is moved to the nearest even
-/// ground within 10 cm on its own level (within 5 cm of its height), never across the edge.
-/// The stance row p_z = h(p_xy) has no gradient on a tread or a block top, so a foothold that
-/// slides over an edge is not told to come back, and one right at a riser leaves the swing
-/// no room to clear it. Empty on terrain without edges.
+/// on the even ground it stands on: its rectangle of `ground` (FootholdRegions::Around). A
+/// foothold closer than the margin to an edge is moved to the nearest even ground within
+/// 10 cm on its own level (within 5 cm of its height), never across the edge. The stance row
+/// p_z = h(p_xy) has no gradient on a tread or a block top, so a foothold that slides over
+/// an edge is not told to come back, and one right at a riser leaves the swing no room to
+/// clear it. Empty on terrain without edges.
 std::vector<VariableBound> EvenGroundBounds(const SrbdModel& model, const Eigen::VectorXd& x,
-                                            const TaskBox& box);
+                                            const FootholdRegions& ground);
 
 /// The srbd_phase formulation (thesis ch. 5): builds the NLP for a resolved problem
 /// (nominal values already replaced, see ResolveNominal) and turns a solution back into a
