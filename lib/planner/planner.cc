@@ -8,6 +8,7 @@
 #include "formulations/srbd_phase/srbd_constraints.h"
 #include "formulations/srbd_phase/srbd_phase.h"
 #include "planner/formulation_plans.h"
+#include "planner/goal_reach.h"
 #include "terrain/terrain_envelope.h"
 #include "verify/verify.h"
 #include "problem/input_error.h"
@@ -159,16 +160,25 @@ void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
 void CheckPlannable(const Problem& problem) {
   if (problem.formulation == Formulation::kZmpVertex) CheckZmpVertex(problem);
   if (problem.formulation == Formulation::kZmpFootholds) CheckZmpFootholds(problem);
+  std::unique_ptr<Terrain> terrain;
   try {
-    MakeTerrain(problem.terrain);
+    terrain = MakeTerrain(problem.terrain);
   } catch (const std::invalid_argument& e) {
     throw InputError(problem.source_file, 0, 0, "terrain", e.what());
   }
-  ResolveSchedule(problem);
+  const ContactSchedule schedule = ResolveSchedule(problem);
   if (problem.solver.hessian != "limited-memory")
     throw InputError(problem.source_file, 0, 0, "solver.hessian",
                      "only 'limited-memory' is available in this version, got '" +
                          problem.solver.hessian + "'");
+  if (problem.formulation == Formulation::kSrbdPhase) {
+    // A goal at which the feet cannot stand is reported at once: such tasks took the whole
+    // CPU budget before ending not converged (the sweep's slope and stairs goals).
+    Problem resolved = problem;
+    ResolveNominal(resolved, *terrain);
+    const GoalReach reach = CheckGoalReach(resolved, *terrain, schedule);
+    if (!reach.reachable) throw InputError(problem.source_file, 0, 0, "goal.base", reach.why);
+  }
 }
 
 /// Stage 0 of the srbd_phase planner: the stage-1 problem (`options`) on a smoothed copy of
