@@ -159,6 +159,26 @@ TEST_F(CliTest, ValidateRejectsWhatSolveCannotDo) {
   EXPECT_CONTAINS(exact.err, "solver.hessian");
 }
 
+TEST_F(CliTest, ValidateAndSolveRefuseAGoalTheFeetCannotReach) {
+  // A level ANYmal 0.6 m above the stairs' top tread with its front feet over the drop to 0 m
+  // (the sweep's stairs x = 2.4): the box allows 0.2 m between the feet, the ground 0.4 m.
+  WriteAll(dir_ / "stairs.yaml",
+           "robot: anymal\nterrain: stairs\nduration: 2.4\n"
+           "goal:\n  base: {pos: [2.4, 0, nominal]}\n");
+  const CliRun v = Run("validate '" + (dir_ / "stairs.yaml").string() + "'");
+  EXPECT_EQ(v.exit_code, 2);
+  EXPECT_CONTAINS(v.err, "goal.base: the task cannot be solved");
+  EXPECT_CONTAINS(v.err, "RF [");
+  const fs::path out = dir_ / "result";
+  const CliRun s = Run("solve '" + (dir_ / "stairs.yaml").string() + "' -q -o '" + out.string() + "'");
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  // Left free to pitch, the goal is left to the solver.
+  EXPECT_EQ(Run("validate '" + (dir_ / "stairs.yaml").string() + "' --set goal.free=[z,pitch]")
+                .exit_code,
+            0);
+}
+
 TEST_F(CliTest, ValidateMissingFileExits2) {
   const CliRun r = Run("validate '" + (dir_ / "nope.yaml").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
