@@ -167,7 +167,7 @@ TEST_F(CliTest, ValidateAndSolveRefuseAGoalTheFeetCannotReach) {
            "goal:\n  base: {pos: [2.4, 0, nominal]}\n");
   const CliRun v = Run("validate '" + (dir_ / "stairs.yaml").string() + "'");
   EXPECT_EQ(v.exit_code, 2);
-  EXPECT_CONTAINS(v.err, "goal.base: the task cannot be solved");
+  EXPECT_CONTAINS(v.err, "stairs.yaml:5:15: goal.base.pos: the task cannot be solved");
   EXPECT_CONTAINS(v.err, "RF [");
   const fs::path out = dir_ / "result";
   const CliRun s = Run("solve '" + (dir_ / "stairs.yaml").string() + "' -q -o '" + out.string() + "'");

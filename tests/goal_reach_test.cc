@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/goal_reach.h"
+#include "problem/goal_reach.h"
 #include "planner/planner.h"
 #include "problem/input_error.h"
 #include "problem/problem_loader.h"
@@ -23,10 +23,14 @@ GoalReach Check(const Problem& loaded) {
   return CheckGoalReach(p, *terrain, ResolveSchedule(p));
 }
 
+/// The public ANYmal task on `terrain` with the goal moved to (x, y), base z nominal (set
+/// after loading: the loader itself refuses an unreachable goal).
 Problem Anymal(const std::string& terrain, double x, double y) {
-  char pos[64];
-  std::snprintf(pos, sizeof pos, "goal.base.pos=[%g,%g,nominal]", x, y);
-  return LoadProblem(kRoot + "/problems/anymal_" + terrain + ".yaml", {pos});
+  Problem p = LoadProblem(kRoot + "/problems/anymal_" + terrain + ".yaml");
+  p.goal.base.pos.x() = x;
+  p.goal.base.pos.y() = y;
+  p.goal.base.z_nominal = true;
+  return p;
 }
 
 TEST(GoalReach, SlopeGoalsWithTheFeetOnBothSidesOfAKinkAreRefused) {
@@ -112,6 +116,23 @@ TEST(GoalReach, PlannerRefusesTheTaskAsBadInput) {
     EXPECT_NE(e.message().find("cannot be solved"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(CheckPlannable(Anymal("stairs", 2.1, 0.2)));
+}
+
+TEST(GoalReach, LoaderRefusesTheGoalAtItsLocation) {
+  try {
+    LoadProblem(kRoot + "/problems/anymal_slope.yaml", {"goal.base.pos=[1.5,0,nominal]"});
+    FAIL() << "not refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "goal.base.pos");
+    EXPECT_EQ(e.file(), "--set");
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_NE(e.message().find("LH [0.313, 0.754] m"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(
+      LoadProblem(kRoot + "/problems/anymal_slope.yaml", {"goal.base.pos=[1.8,0,nominal]"}));
+  // Other formulations have other kinematic models: not checked here.
+  EXPECT_NO_THROW(LoadProblem(kRoot + "/problems/anymal_slope.yaml",
+                              {"goal.base.pos=[1.5,0,nominal]", "formulation=zmp_vertex"}));
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include "formulations/srbd_phase/srbd_constraints.h"
 #include "formulations/srbd_phase/srbd_phase.h"
 #include "planner/formulation_plans.h"
-#include "planner/goal_reach.h"
+#include "problem/goal_reach.h"
 #include "terrain/terrain_envelope.h"
 #include "verify/verify.h"
 #include "problem/input_error.h"

@@ -7,13 +7,16 @@ Usage: tests/bench/sweep.py [--cli build/towr-cli] [--jobs 2] [--out DIR] [--sav
 Writes one problem file per (terrain, x, y) into DIR/problems/ (each includes the public
 problems/anymal_<terrain>.yaml task with its name and goal replaced), solves them with
 `towr-cli batch -j N` and prints a Markdown table: per terrain, how many goals converged and
-passed the independent check, and which did not. Takes minutes to an hour (a failing solve
+passed the independent check (with the median and largest solve time of those), how many the
+planner refused before solving (no base height lets the feet stand at the goal; exit 2), and
+which failed. Takes minutes to an hour (a failing solve
 uses its whole solver.max_cpu_time); never use this in ctest.
 """
 import argparse
 import csv
 import datetime
 import os
+import statistics
 import subprocess
 import sys
 
@@ -26,6 +29,13 @@ TERRAIN_PROBLEMS = {"flat": "anymal_flat", "block": "anymal_block", "stairs": "a
 
 def floats(text):
     return [float(v) for v in text.split(",") if v.strip()]
+
+
+def spread(times):
+    """'median / max' of solve times, or '-'."""
+    if not times:
+        return "-"
+    return f"{statistics.median(times):.1f} / {max(times):.1f}"
 
 
 def main():
@@ -67,22 +77,30 @@ def main():
         for r in csv.DictReader(f):
             rows[r["name"]] = r
 
-    out = ["| terrain | goals | converged and verified | failed (x, y: status) |", "|---|---|---|---|"]
-    total_ok = 0
+    out = ["| terrain | goals | converged and verified | refused | median / max solve [s] of the passes | failed (x, y: status) |",
+           "|---|---|---|---|---|---|"]
+    total_ok = total_refused = 0
+    all_times = []
     for t in terrains:
         mine = [f for f in files if f[0] == t]
-        ok, failed = 0, []
+        ok, refused, failed, times = 0, 0, [], []
         for (_, x, y, name, _) in mine:
             r = rows.get(name, {})
             good = r.get("converged") == "true" and r.get("verify") == "pass"
             if good:
                 ok += 1
+                times.append(float(r.get("solve_time_s") or 0))
+            elif r.get("status") == "bad_input" and "cannot be solved" in r.get("note", ""):
+                # The planner's goal check: no base height lets the feet stand at the goal.
+                refused += 1
             else:
                 failed.append(f"({x:g}, {y:g}): {r.get('status', 'missing')}"
                               + ("" if r.get("converged") != "true" else " verify fail"))
         total_ok += ok
-        out.append(f"| {t} | {len(mine)} | {ok} | {'; '.join(failed) or '-'} |")
-    out.append(f"| all | {len(files)} | {total_ok} | |")
+        total_refused += refused
+        all_times += times
+        out.append(f"| {t} | {len(mine)} | {ok} | {refused} | {spread(times)} | {'; '.join(failed) or '-'} |")
+    out.append(f"| all | {len(files)} | {total_ok} | {total_refused} | {spread(all_times)} | |")
     table = "\n".join(out)
     print(table)
     if args.save:

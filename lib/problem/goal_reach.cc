@@ -1,4 +1,4 @@
-#include "planner/goal_reach.h"
+#include "problem/goal_reach.h"
 
 #include <algorithm>
 #include <cmath>
