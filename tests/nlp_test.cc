@@ -1,5 +1,10 @@
 // The NLP container and the Ipopt adapter.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "nlp/nlp.h"
 #include "nlp/solver.h"
@@ -63,6 +68,31 @@ TEST(Nlp, DuplicateJacobianEntriesAreSummedBySolver) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-12 * (1 + a[k])) << k;
   EXPECT_NEAR(split.x[0], merged.x[0], 1e-9);
+}
+
+TEST(Nlp, OptionsComeFromTheProblemNotFromAStrayIpoptOpt) {
+  // Ipopt reads ./ipopt.opt unless told otherwise; a file there must not change the solve.
+  namespace fs = std::filesystem;
+  const fs::path here = fs::current_path();
+  const fs::path dir = fs::temp_directory_path() / ("towr_nlp_opt_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "ipopt.opt") << "max_iter 0\n";
+  std::ofstream(dir / "experiment.opt") << "max_iter 0\n";
+  fs::current_path(dir);
+  SolverResult r;
+  SolveAndRecord(false, r);
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_GT(r.iterations, 0);
+  // ... but TOWR_IPOPT_OPTION_FILE names one on purpose (experiments), and a missing one is an
+  // error, not silently ignored.
+  setenv("TOWR_IPOPT_OPTION_FILE", (dir / "experiment.opt").c_str(), 1);
+  SolveAndRecord(false, r);
+  EXPECT_EQ(r.status, "Maximum_Iterations_Exceeded");
+  setenv("TOWR_IPOPT_OPTION_FILE", (dir / "missing.opt").c_str(), 1);
+  EXPECT_THROW(SolveAndRecord(false, r), std::invalid_argument);
+  unsetenv("TOWR_IPOPT_OPTION_FILE");
+  fs::current_path(here);
+  fs::remove_all(dir);
 }
 
 /// Two rows with bounds [0, 1] and [-1, 1] on x0 and x1, and a label per row.

@@ -9,6 +9,8 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
+#include <fstream>
 #include <ctime>
 #include <cmath>
 #include <stdexcept>
@@ -210,8 +212,17 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   o.SetNumericValue("tol", options.tol);
   o.SetNumericValue("constr_viol_tol", options.constr_viol_tol);
   o.SetStringValue("jacobian_approximation", "exact");
-  if (app->Initialize() != Ipopt::Solve_Succeeded)
-    throw std::runtime_error("Ipopt failed to initialize");
+  o.SetIntegerValue("mumps_pivot_order", options.mumps_pivot_order);
+  // The options are the problem's only: Ipopt's default of reading ./ipopt.opt would let a
+  // stray file in the working directory change the plan, and problem.yaml would not reproduce
+  // it. TOWR_IPOPT_OPTION_FILE names an options file for experiments (docs/yaml-reference.md).
+  const char* file = std::getenv("TOWR_IPOPT_OPTION_FILE");
+  if (file && !std::ifstream(file))
+    throw std::invalid_argument(std::string("TOWR_IPOPT_OPTION_FILE: cannot read '") + file + "'");
+  if (app->Initialize(file ? std::string(file) : std::string()) != Ipopt::Solve_Succeeded)
+    throw std::runtime_error(file ? std::string("Ipopt failed to read TOWR_IPOPT_OPTION_FILE ") +
+                                        file
+                                  : std::string("Ipopt failed to initialize"));
 
   Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, progress);
   const auto t0 = Clock::now();
