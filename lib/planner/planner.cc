@@ -20,7 +20,6 @@ namespace {
 constexpr double kVerifyDt = 0.001;  // [s] grid of the independent check (SPEC §10)
 constexpr int kCheckRounds = 8;      // re-solves after a failed physics check, at most
 constexpr double kRomCutTol = 0.01;  // [m] box excursions that get a row
-constexpr int kMumpsPord = 4;  // Ipopt mumps_pivot_order: MUMPS' PORD ordering
 constexpr double kStage0Smoothing = 0.05;  // [m] half-width of stage 0's terrain average
 // Stage 0 gets max_iter / 10 iterations (at least 50) and max_cpu_time / 2. The iterations
 // are the limit that binds (300 take 17 s on biped_chimney_lr, the slowest measured), so
@@ -126,14 +125,6 @@ SolverOptions SolverOptionsFor(const Problem& p) {
   opt.hessian = p.solver.hessian;
   opt.linear_solver = p.solver.linear_solver;
   opt.print_level = p.solver.print_level;
-  // With optimized timing a row lists the nodes of every phase its time may fall in, and
-  // MUMPS' PORD ordering factors those KKT systems faster than its own choice (METIS or AMF):
-  // per iteration -33 % on anymal_block and anymal_gap, -25 % hopper_chimney, -21 %
-  // biped_chimney_lr, -7 % anymal_stairs, +-0 gap_biped. With fixed timing the effect is mixed
-  // (anymal_flat +18 %, hyq_walk_flat +45 %, heightmap_hills -44 %), so MUMPS keeps its choice
-  // there (tests/bench/results/2026-12-14-session7.md).
-  if (p.formulation == Formulation::kSrbdPhase && p.gait.optimize_timing)
-    opt.mumps_pivot_order = kMumpsPord;
   return opt;
 }
 
