@@ -17,9 +17,6 @@ struct SolverOptions {
   std::string hessian = "limited-memory";
   std::string linear_solver = "mumps";
   int print_level = 0;          ///< Ipopt's own console output (0 = none)
-  /// MUMPS' fill-reducing ordering (Ipopt `mumps_pivot_order`): 7 lets MUMPS choose (METIS
-  /// here), 4 is PORD, 0 AMD.
-  int mumps_pivot_order = 7;
 };
 
 /// One line of progress, reported after every solver iteration.

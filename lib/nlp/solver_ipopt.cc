@@ -212,7 +212,6 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   o.SetNumericValue("tol", options.tol);
   o.SetNumericValue("constr_viol_tol", options.constr_viol_tol);
   o.SetStringValue("jacobian_approximation", "exact");
-  o.SetIntegerValue("mumps_pivot_order", options.mumps_pivot_order);
   // The options are the problem's only: Ipopt's default of reading ./ipopt.opt would let a
   // stray file in the working directory change the plan, and problem.yaml would not reproduce
   // it. TOWR_IPOPT_OPTION_FILE names an options file for experiments (docs/yaml-reference.md).
