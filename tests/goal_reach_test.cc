@@ -1,6 +1,7 @@
-// The goal check before a solve (planner/goal_reach.h): goals at which the feet cannot stand
+// The goal check before a solve (problem/goal_reach.h): goals at which the feet cannot stand
 // inside their boxes are refused, every other goal is left to the solver.
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -112,27 +113,81 @@ TEST(GoalReach, PlannerRefusesTheTaskAsBadInput) {
     CheckPlannable(p);
     FAIL() << "not refused";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "goal.base");
+    EXPECT_EQ(e.key(), "goal.base.pos");
     EXPECT_NE(e.message().find("cannot be solved"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(CheckPlannable(Anymal("stairs", 2.1, 0.2)));
 }
 
-TEST(GoalReach, LoaderRefusesTheGoalAtItsLocation) {
+TEST(GoalReach, RefusalNamesWhereTheGoalWasGiven) {
+  // The loader only notes where goal.base.pos was given (verify and render load results and
+  // must accept any plan); CheckPlannable refuses with that location.
+  const Problem p =
+      LoadProblem(kRoot + "/problems/anymal_slope.yaml", {"goal.base.pos=[1.5,0,nominal]"});
   try {
-    LoadProblem(kRoot + "/problems/anymal_slope.yaml", {"goal.base.pos=[1.5,0,nominal]"});
+    CheckPlannable(p);
     FAIL() << "not refused";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "goal.base.pos");
     EXPECT_EQ(e.file(), "--set");
     EXPECT_EQ(e.line(), 1);
-    EXPECT_NE(e.message().find("LH [0.313, 0.754] m"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("LH [0.3"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(
-      LoadProblem(kRoot + "/problems/anymal_slope.yaml", {"goal.base.pos=[1.8,0,nominal]"}));
   // Other formulations have other kinematic models: not checked here.
-  EXPECT_NO_THROW(LoadProblem(kRoot + "/problems/anymal_slope.yaml",
-                              {"goal.base.pos=[1.5,0,nominal]", "formulation=zmp_vertex"}));
+  Problem zmp = p;
+  zmp.formulation = Formulation::kZmpVertex;
+  zmp.terrain = DefaultTerrainConfig(TerrainType::kFlat);
+  EXPECT_NO_THROW(CheckPlannable(zmp));
+}
+
+TEST(GoalReach, TheBaseRotationHasItsSign) {
+  // On the slope at x = 1.5 the front feet stand 0.27 m above the hind feet: a base pitched
+  // nose-up (negative pitch, Euler ZYX) along the slope reaches, nose-down does not.
+  Problem p = Anymal("slope", 1.5, 0.0);
+  p.goal.base.rpy = Eigen::Vector3d(0, -0.5, 0);
+  EXPECT_TRUE(Check(p).reachable);
+  p.goal.base.rpy = Eigen::Vector3d(0, 0.5, 0);
+  EXPECT_FALSE(Check(p).reachable);
+  // Turned by 90 deg the body stands across the kink at x = 1.5, its left and right feet
+  // (0.29 m from the middle, not 0.34) on either side: the yaw must be used, and the task
+  // differs from the level, straight one.
+  p.goal.base.rpy = Eigen::Vector3d(0, 0, M_PI / 2);
+  const GoalReach turned = Check(p);
+  p.goal.base.rpy.setZero();
+  EXPECT_NE(turned.why, Check(p).why);
+}
+
+TEST(GoalReach, OnlyFeetThatEndInStanceCount) {
+  // Monoped whose goal base is 1.5 m above flat ground: the foot cannot reach the ground.
+  Problem p = Monoped(1.5, 0);
+  EXPECT_FALSE(Check(p).reachable);
+  // Ending in a swing (phases stance, swing, stance, swing) it need not.
+  p.gait.pattern = "explicit";
+  p.gait.phases = {{true, {0.5, 0.3, 0.5, 0.7}}};
+  EXPECT_TRUE(Check(p).reachable);
+  // Starting in a swing, the same four phases end in stance again.
+  p.gait.phases = {{false, {0.5, 0.3, 0.5, 0.7}}};
+  EXPECT_FALSE(Check(p).reachable);
+}
+
+TEST(GoalReach, SteepFacesBetweenSamplesAndHugeBoxes) {
+  // A monoped at its nominal pose with its foot on a chimney wall of slope 100: between two
+  // samples the wall spans 0.5 m of height; the cell between them stands for all of it.
+  Problem p = Monoped(0.58, 0);
+  p.terrain = DefaultTerrainConfig(TerrainType::kChimney);
+  p.terrain.slope = 100;
+  const auto wall = MakeTerrain(p.terrain);
+  // Find the wall's foot along y at x = 1 and put the foot (and the base above it) there.
+  double y = 0;
+  while (wall->Height(1.0, y) < 0.25 && y < 5) y += 1e-4;
+  p.goal.base.pos = Eigen::Vector3d(1.0, y, wall->Height(1.0, y) + 0.58);
+  EXPECT_TRUE(Check(p).reachable) << Check(p).why;
+  // A box of 1e7 m (range of motion switched off) on a rotated base: not refused (the sample
+  // count is clamped before it is cast).
+  Problem huge = Anymal("stairs", 2.4, 0.0);
+  for (auto& f : huge.robot.feet) f.range_of_motion = Eigen::Vector3d::Constant(1e7);
+  huge.goal.base.rpy = Eigen::Vector3d(0, 0.2, 0.7);
+  EXPECT_TRUE(Check(huge).reachable) << Check(huge).why;
 }
 
 }  // namespace

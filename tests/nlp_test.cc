@@ -90,6 +90,16 @@ TEST(Nlp, OptionsComeFromTheProblemNotFromAStrayIpoptOpt) {
   EXPECT_EQ(r.status, "Maximum_Iterations_Exceeded");
   setenv("TOWR_IPOPT_OPTION_FILE", (dir / "missing.opt").c_str(), 1);
   EXPECT_THROW(SolveAndRecord(false, r), std::invalid_argument);
+  // A directory (Ipopt 3.11's reader would loop forever on it) and an unknown option are
+  // errors too; an empty value means unset.
+  setenv("TOWR_IPOPT_OPTION_FILE", dir.c_str(), 1);
+  EXPECT_THROW(SolveAndRecord(false, r), std::invalid_argument);
+  std::ofstream(dir / "bogus.opt") << "no_such_ipopt_option 3\n";
+  setenv("TOWR_IPOPT_OPTION_FILE", (dir / "bogus.opt").c_str(), 1);
+  EXPECT_THROW(SolveAndRecord(false, r), std::invalid_argument);
+  setenv("TOWR_IPOPT_OPTION_FILE", "", 1);
+  SolveAndRecord(false, r);
+  EXPECT_TRUE(r.converged) << r.status;
   unsetenv("TOWR_IPOPT_OPTION_FILE");
   fs::current_path(here);
   fs::remove_all(dir);

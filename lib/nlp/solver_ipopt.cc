@@ -9,7 +9,9 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <ctime>
 #include <cmath>
@@ -215,13 +217,24 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   // The options are the problem's only: Ipopt's default of reading ./ipopt.opt would let a
   // stray file in the working directory change the plan, and problem.yaml would not reproduce
   // it. TOWR_IPOPT_OPTION_FILE names an options file for experiments (docs/yaml-reference.md).
-  const char* file = std::getenv("TOWR_IPOPT_OPTION_FILE");
-  if (file && !std::ifstream(file))
-    throw std::invalid_argument(std::string("TOWR_IPOPT_OPTION_FILE: cannot read '") + file + "'");
-  if (app->Initialize(file ? std::string(file) : std::string()) != Ipopt::Solve_Succeeded)
-    throw std::runtime_error(file ? std::string("Ipopt failed to read TOWR_IPOPT_OPTION_FILE ") +
-                                        file
-                                  : std::string("Ipopt failed to initialize"));
+  // (Empty = unset. A directory would make Ipopt 3.11's reader loop forever.)
+  const char* env = std::getenv("TOWR_IPOPT_OPTION_FILE");
+  const std::string file = env ? env : "";
+  std::error_code ec;
+  if (!file.empty() && (!std::filesystem::is_regular_file(file, ec) || !std::ifstream(file)))
+    throw std::invalid_argument("TOWR_IPOPT_OPTION_FILE: '" + file + "' is not a readable file");
+  if (app->Initialize(file) != Ipopt::Solve_Succeeded) {
+    if (!file.empty())
+      throw std::invalid_argument("TOWR_IPOPT_OPTION_FILE: Ipopt rejected the options in '" +
+                                  file + "'");
+    throw std::runtime_error("Ipopt failed to initialize");
+  }
+  static bool noted = false;  // once per process: the file is not recorded in the result
+  if (!file.empty() && !noted) {
+    noted = true;
+    std::fprintf(stderr, "note: Ipopt options also read from TOWR_IPOPT_OPTION_FILE=%s (not "
+                 "recorded in the result's problem.yaml or summary.json)\n", file.c_str());
+  }
 
   Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, progress);
   const auto t0 = Clock::now();

@@ -173,11 +173,17 @@ void CheckPlannable(const Problem& problem) {
                          problem.solver.hessian + "'");
   if (problem.formulation == Formulation::kSrbdPhase) {
     // A goal at which the feet cannot stand is reported at once: such tasks took the whole
-    // CPU budget before ending not converged (the sweep's slope and stairs goals).
+    // CPU budget before ending not converged (the sweep's slope and stairs goals). Here and
+    // not in the loader: `verify` and `render` load a result's problem.yaml and must check
+    // or draw any plan.
     Problem resolved = problem;
     ResolveNominal(resolved, *terrain);
     const GoalReach reach = CheckGoalReach(resolved, *terrain, schedule);
-    if (!reach.reachable) throw InputError(problem.source_file, 0, 0, "goal.base", reach.why);
+    if (!reach.reachable) {
+      const Problem::Spot& at = problem.goal_pos_spot;
+      throw InputError(at.file.empty() ? problem.source_file : at.file, at.line, at.column,
+                       "goal.base.pos", reach.why);
+    }
   }
 }
 

@@ -70,7 +70,12 @@ std::string Text(const Intervals& v) {
 }
 
 /// The base heights z for which foot `foot` can stand on the terrain inside its widened box
-/// while the base is at (x, y, z) with rotation R.
+/// while the base is at (x, y, z) with rotation R. The footprint of the box is cut into cells
+/// between height samples; a cell stands for every point above it whose height lies between
+/// its lowest and highest corner (on continuous ground the surface takes all of those heights
+/// in the cell; across a jump this admits more, never less). For each cell, each row of the
+/// box gives an interval of z over the cell's 8 corner points (exact for one row, a superset
+/// for the three together), so a cell is only ruled out when no point of it can be in the box.
 Intervals FootHeights(const FootModel& foot, const Eigen::Vector2d& xy, const Eigen::Matrix3d& R,
                       double widen, const Terrain& terrain) {
   const Eigen::Vector3d e = foot.range_of_motion + Eigen::Vector3d::Constant(widen);
@@ -86,24 +91,45 @@ Intervals FootHeights(const FootModel& foot, const Eigen::Vector2d& xy, const Ei
     hi = hi.cwiseMax(corner.head<2>());
   }
   int n[2];
-  for (int d = 0; d < 2; ++d)
-    n[d] = std::clamp(static_cast<int>(std::ceil((hi[d] - lo[d]) / kMaxStep)), 1, kMaxSamples);
-  // q(z) = R^T (p - base0 - z e_z) - nominal = a - z b must lie in [-e, e].
+  for (int d = 0; d < 2; ++d) {
+    // Clamped as a double: a huge box must not overflow the cast.
+    const double cells = std::ceil((hi[d] - lo[d]) / kMaxStep);
+    n[d] = static_cast<int>(std::clamp(std::isfinite(cells) ? cells : kMaxSamples, 1.0,
+                                       static_cast<double>(kMaxSamples)));
+  }
+  auto X = [&](int i) { return lo.x() + (hi.x() - lo.x()) * i / n[0]; };
+  auto Y = [&](int j) { return lo.y() + (hi.y() - lo.y()) * j / n[1]; };
+  std::vector<double> h((n[0] + 1) * (n[1] + 1));
+  for (int i = 0; i <= n[0]; ++i)
+    for (int j = 0; j <= n[1]; ++j) h[i * (n[1] + 1) + j] = terrain.Height(X(i), Y(j));
+  // q(p, z) = R^T (p - base0 - z e_z) - nominal = a(p) - z b must lie in [-e, e].
   const Eigen::Vector3d b = R.transpose() * Eigen::Vector3d::UnitZ();
   Intervals heights;
-  for (int i = 0; i <= n[0]; ++i) {
-    for (int j = 0; j <= n[1]; ++j) {
-      const double x = lo.x() + (hi.x() - lo.x()) * i / n[0];
-      const double y = lo.y() + (hi.y() - lo.y()) * j / n[1];
-      const Eigen::Vector3d a =
-          R.transpose() * (Eigen::Vector3d(x, y, terrain.Height(x, y)) - base0) - foot.nominal_B;
+  for (int i = 0; i < n[0]; ++i) {
+    for (int j = 0; j < n[1]; ++j) {
+      double h_lo = kInf, h_hi = -kInf;
+      for (int k = 0; k < 4; ++k) {
+        const double v = h[(i + (k & 1)) * (n[1] + 1) + j + (k >> 1)];
+        h_lo = std::min(h_lo, v);
+        h_hi = std::max(h_hi, v);
+      }
+      if (!(h_lo <= h_hi)) continue;  // NaN heights: nothing known here
+      // The range of each row of a(p) over the cell's 8 corner points (a is linear in p).
+      Eigen::Vector3d a_lo = Eigen::Vector3d::Constant(kInf), a_hi = -a_lo;
+      for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector3d p(X(i + (k & 1)), Y(j + ((k >> 1) & 1)), (k & 4) ? h_hi : h_lo);
+        const Eigen::Vector3d a = R.transpose() * (p - base0) - foot.nominal_B;
+        a_lo = a_lo.cwiseMin(a);
+        a_hi = a_hi.cwiseMax(a);
+      }
       double z_lo = -kInf, z_hi = kInf;
       for (int d = 0; d < 3 && z_lo <= z_hi; ++d) {
         if (std::abs(b[d]) < 1e-12) {
-          if (std::abs(a[d]) > e[d]) z_lo = kInf;
+          if (a_lo[d] > e[d] || a_hi[d] < -e[d]) z_lo = kInf;
           continue;
         }
-        const double z1 = (a[d] - e[d]) / b[d], z2 = (a[d] + e[d]) / b[d];
+        // a - z b in [-e, e] for some a in [a_lo, a_hi].
+        const double z1 = (a_lo[d] - e[d]) / b[d], z2 = (a_hi[d] + e[d]) / b[d];
         z_lo = std::max(z_lo, std::min(z1, z2));
         z_hi = std::min(z_hi, std::max(z1, z2));
       }
@@ -153,7 +179,8 @@ GoalReach CheckGoalReach(const Problem& problem, const Terrain& terrain,
           " no base height lets every foot that ends in stance stand on the terrain inside its "
           "range-of-motion box" + margin + ", which the plan must meet at t = T. Base heights "
           "each foot allows: " + feet + z_text +
-          ". Move the goal, or leave its orientation free (goal.free)";
+          (z_free ? ". Move the goal, or leave its orientation free (goal.free)"
+                  : ". Move the goal, or leave its z or orientation free (goal.free)");
   return r;
 }
 

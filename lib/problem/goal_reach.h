@@ -12,12 +12,14 @@ namespace towr {
 /// on the terrain inside its range-of-motion box. The NLP requires exactly that at t = T (the
 /// range-of-motion rows include T, stance feet stand on the terrain, the goal pose is a hard
 /// constraint), so when no height does, no plan can converge: the planner reports the task as
-/// impossible at once instead of searching until the CPU limit. Each box is widened by 1 cm
-/// (heights are sampled every 5 mm or finer over its footprint), so a goal is only refused when
-/// it misses by more than that.
+/// impossible at once instead of searching until the CPU limit. Each box is widened by 1 cm and
+/// the terrain is sampled every 5 mm or finer over its footprint, each cell between samples
+/// standing for every height between its corners (FootHeights in goal_reach.cc).
 ///
 /// Only decided when the goal's x, y, roll, pitch and yaw are fixed (z may be free); with any
-/// of them free nothing is checked.
+/// of them free nothing is checked. A feature narrower than the sampling (a ridge or spike
+/// between two samples) is not seen. If the NLP's range-of-motion rows at T, its stance rows
+/// or its goal rows ever become soft, this check must follow.
 struct GoalReach {
   bool checked = false;    ///< false: some of x, y, roll, pitch, yaw free, nothing decided
   bool reachable = true;

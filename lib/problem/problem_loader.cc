@@ -21,7 +21,6 @@
 #include "formulations/zmp_footholds/phase_planner.h"
 #include "gait/gait.h"
 #include "problem/did_you_mean.h"
-#include "problem/goal_reach.h"
 #include "robots/builtin_meshes.h"
 #include "robots/robot_presets.h"
 #include "terrain/heightmap.h"
@@ -904,18 +903,16 @@ void CheckOnHeightMap(const At& root, const Problem& p) {
   check("goal", p.goal.base, p.goal.free);
 }
 
-/// srbd_phase: a goal at which no base height lets every foot that ends in stance stand inside
-/// its range-of-motion box cannot be planned (problem/goal_reach.h); reported at goal.base.pos.
-void CheckGoalReachable(const At& root, const Problem& p) {
-  if (p.formulation != Formulation::kSrbdPhase) return;
-  Problem resolved = p;
-  const std::unique_ptr<Terrain> terrain = MakeTerrain(p.terrain);  // built before: cannot throw
-  ResolveNominal(resolved, *terrain);
-  const GoalReach reach = CheckGoalReach(resolved, *terrain, ResolveSchedule(resolved));
-  if (reach.reachable) return;
+/// Where goal.base.pos was given (or the goal block, or nothing), for the planner's goal check.
+void NoteGoalSpot(const At& root, Problem* p) {
   const At goal = Child(root, "goal");
   const At pos = Child(Child(goal, "base"), "pos");
-  Fail(pos.present ? pos : goal, reach.why);
+  const At& at = pos.present ? pos : goal;
+  if (!at.present) return;
+  const bool use_value = at.node.IsDefined() && !at.node.IsNull() && !at.node.Mark().is_null();
+  const Location loc = use_value ? Locate(*at.src, at.path, at.node.Mark(), false)
+                                 : Locate(*at.src, at.path, at.key_mark, at.is_map_child);
+  p->goal_pos_spot = {loc.file, loc.line, loc.column};
 }
 
 std::vector<std::string> FootNames(const RobotModel& robot) {
@@ -1378,7 +1375,7 @@ Problem ReadProblem(const YAML::Node& doc, const Source& src, const std::string&
   ReadZmpFootholds(Child(root, "zmp_footholds"), p, &p.zmp_footholds);
   // zmp_footholds: the phase planner sets the horizon (docs/formulation-zmp-footholds.md).
   if (p.formulation == Formulation::kZmpFootholds) p.duration = PlannedHorizon(p);
-  CheckGoalReachable(root, p);
+  NoteGoalSpot(root, &p);
   return p;
 }
 
