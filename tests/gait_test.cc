@@ -261,5 +261,18 @@ TEST(CheckSchedule, ReportsProblems) {
   EXPECT_NE(CheckSchedule(MakeGait("trot", 4, 2, 2.0), 4, 0.0), "");
 }
 
+TEST(FootPhases, StanceAlternatesFromTheFirstPhase) {
+  const FootPhases walk{true, {0.3, 0.2, 0.3}};
+  EXPECT_TRUE(walk.IsStance(0));
+  EXPECT_FALSE(walk.IsStance(1));
+  EXPECT_TRUE(walk.IsStance(2));
+  EXPECT_TRUE(walk.EndsInStance());
+  const FootPhases flight{false, {0.3, 0.2, 0.3}};
+  EXPECT_FALSE(flight.IsStance(0));
+  EXPECT_FALSE(flight.EndsInStance());
+  EXPECT_FALSE((FootPhases{true, {0.3, 0.2}}.EndsInStance()));
+  EXPECT_TRUE((FootPhases{true, {}}.EndsInStance()));
+}
+
 }  // namespace
 }  // namespace towr

@@ -247,10 +247,8 @@ std::string Format(double v) {
 /// Number of swings (maximal runs of non-contact) of one foot.
 int CountSwings(const FootPhases& foot) {
   int swings = 0;
-  for (size_t i = 0; i < foot.durations.size(); ++i) {
-    const bool contact = foot.contact_at_start == (i % 2 == 0);
-    if (!contact) ++swings;
-  }
+  for (size_t i = 0; i < foot.durations.size(); ++i)
+    if (!foot.IsStance(i)) ++swings;
   return swings;
 }
 

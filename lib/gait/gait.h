@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,13 @@ namespace towr {
 struct FootPhases {
   bool contact_at_start = true;   ///< phase 0 is stance if true, swing otherwise
   std::vector<double> durations;  ///< [s] alternating stance/swing durations, sum = horizon
+
+  /// Phase k is a stance (the phases alternate from contact_at_start).
+  bool IsStance(size_t k) const { return contact_at_start == (k % 2 == 0); }
+  /// The last phase is a stance (contact_at_start if there are no phases).
+  bool EndsInStance() const {
+    return durations.empty() ? contact_at_start : IsStance(durations.size() - 1);
+  }
 };
 
 /// Per foot, in robot foot order.

@@ -48,11 +48,6 @@ Intervals Intersect(const Intervals& a, const Intervals& b) {
   return out;
 }
 
-bool EndsInStance(const FootPhases& f) {
-  const size_t k = f.durations.size();
-  return k == 0 ? f.contact_at_start : (f.contact_at_start == ((k - 1) % 2 == 0));
-}
-
 std::string Text(const Intervals& v) {
   if (v.empty()) return "no height at all";
   char buf[64];
@@ -155,7 +150,7 @@ GoalReach CheckGoalReach(const Problem& problem, const Terrain& terrain,
                             : Intervals{{goal.base.pos.z(), goal.base.pos.z()}};
   std::string feet;
   for (size_t i = 0; i < problem.robot.feet.size() && i < schedule.size(); ++i) {
-    if (!EndsInStance(schedule[i])) continue;
+    if (!schedule[i].EndsInStance()) continue;
     const FootModel& foot = problem.robot.feet[i];
     const Intervals h = FootHeights(foot, goal.base.pos.head<2>(), R, kMargin, terrain);
     common = Intersect(common, h);

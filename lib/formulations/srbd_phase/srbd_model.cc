@@ -38,7 +38,7 @@ SrbdModel::SrbdModel(const Problem& p, const Terrain& t, ContactSchedule s)
 }
 
 bool SrbdModel::IsStance(int foot, int k) const {
-  return schedule[foot].contact_at_start == (k % 2 == 0);
+  return schedule[foot].IsStance(k);
 }
 
 int SrbdModel::StanceNode(int foot, int k) const {
