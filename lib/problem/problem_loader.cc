@@ -115,12 +115,17 @@ Location Locate(const Source& src, const std::string& path, const YAML::Mark& ma
   return {src.file, mark.line + 1, mark.column + 1};
 }
 
-/// Bad input at the value of `at` (its key if the value is empty or absent).
-[[noreturn]] void Fail(const At& at, const std::string& message) {
+/// Where the value of `at` is (its key if the value is empty or absent).
+Location ValueLocation(const At& at) {
   const bool use_value = at.present && at.node.IsDefined() && !at.node.IsNull() &&
                          !at.node.Mark().is_null();
-  const Location loc = use_value ? Locate(*at.src, at.path, at.node.Mark(), false)
-                                 : Locate(*at.src, at.path, at.key_mark, at.is_map_child);
+  return use_value ? Locate(*at.src, at.path, at.node.Mark(), false)
+                   : Locate(*at.src, at.path, at.key_mark, at.is_map_child);
+}
+
+/// Bad input at the value of `at` (its key if the value is empty or absent).
+[[noreturn]] void Fail(const At& at, const std::string& message) {
+  const Location loc = ValueLocation(at);
   throw InputError(loc.file, loc.line, loc.column, at.path, message);
 }
 
@@ -909,9 +914,7 @@ void NoteGoalSpot(const At& root, Problem* p) {
   const At pos = Child(Child(goal, "base"), "pos");
   const At& at = pos.present ? pos : goal;
   if (!at.present) return;
-  const bool use_value = at.node.IsDefined() && !at.node.IsNull() && !at.node.Mark().is_null();
-  const Location loc = use_value ? Locate(*at.src, at.path, at.node.Mark(), false)
-                                 : Locate(*at.src, at.path, at.key_mark, at.is_map_child);
+  const Location loc = ValueLocation(at);
   p->goal_pos_spot = {loc.file, loc.line, loc.column};
 }
 
