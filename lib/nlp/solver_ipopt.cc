@@ -211,10 +211,9 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   o.SetStringValue("linear_solver", "mumps");
   // No MUMPS scaling of the KKT matrix (Ipopt's default 77 lets MUMPS choose, once, at the
   // analysis). Measured in session 8: MUMPS' factor of anymal_gap's stage-2 KKT matrix holds
-  // 1.23M instead of 2.01M doubles, 25-60 % less time per iteration on 15 of the 16 benchmark
-  // problems (anymal_slope: 152 -> 85 iterations, each a little slower), and
-  // 43 instead of 40 of the issue-6 sweep's goals pass (docs/formulation-srbd-phase.md,
-  // "Linear solver").
+  // 1.23M instead of 2.01M doubles, 18-53 % less time per iteration on the timing-optimized
+  // tasks, and 43 instead of 40 of the issue-6 sweep's goals pass; under slower BLAS kernels
+  // anymal_stairs needs more than its 60 s (docs/formulation-srbd-phase.md, "Linear solver").
   o.SetIntegerValue("mumps_scaling", 0);
   o.SetIntegerValue("max_iter", options.max_iter);
   o.SetNumericValue("max_cpu_time", options.max_cpu_time);
