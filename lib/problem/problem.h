@@ -143,12 +143,12 @@ struct ZmpFootholdsConfig {
 struct Problem {
   std::string name;
   std::string source_file;             ///< path of the problem YAML (for messages, relative paths)
-  /// Where goal.base.pos was given (file or "--set", 1-based line and column; line 0 if not
-  /// known), for the goal check of CheckPlannable after loading.
+  /// A place in the input: file or "--set", 1-based line and column (line 0 if not known).
+  /// The loader's locations of bad input are these too.
   struct Spot {
     std::string file;
     int line = 0, column = 0;
-  } goal_pos_spot;
+  } goal_pos_spot;  ///< where goal.base.pos was given, for CheckPlannable's goal check
   Formulation formulation = Formulation::kSrbdPhase;
   RobotModel robot;
   TerrainConfig terrain;

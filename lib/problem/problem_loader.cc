@@ -83,11 +83,7 @@ bool IsWithin(const std::string& path, const std::string& root) {
   return path.size() == root.size() || path[root.size()] == '.' || path[root.size()] == '[';
 }
 
-struct Location {
-  std::string file;
-  int line = 0;
-  int column = 0;
-};
+using Location = Problem::Spot;
 
 /// The location of `mark` at `path`: in the file, or in a --set override if the node was set
 /// there (line = override number, column = position in its "key=value" text).
@@ -914,8 +910,7 @@ void NoteGoalSpot(const At& root, Problem* p) {
   const At pos = Child(Child(goal, "base"), "pos");
   const At& at = pos.present ? pos : goal;
   if (!at.present) return;
-  const Location loc = ValueLocation(at);
-  p->goal_pos_spot = {loc.file, loc.line, loc.column};
+  p->goal_pos_spot = ValueLocation(at);
 }
 
 std::vector<std::string> FootNames(const RobotModel& robot) {
