@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "formulations/srbd_phase/srbd_constraints.h"
 #include "formulations/srbd_phase/srbd_phase.h"
@@ -157,7 +159,10 @@ void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
   }
 }
 
-void CheckPlannable(const Problem& problem) {
+namespace {
+/// CheckPlannable, returning the terrain it built (Plan solves on it: a height map is read
+/// and fitted once per solve, not twice).
+std::unique_ptr<Terrain> CheckedTerrain(const Problem& problem) {
   if (problem.formulation == Formulation::kZmpVertex) CheckZmpVertex(problem);
   if (problem.formulation == Formulation::kZmpFootholds) CheckZmpFootholds(problem);
   std::unique_ptr<Terrain> terrain;
@@ -185,7 +190,11 @@ void CheckPlannable(const Problem& problem) {
                        "goal.base.pos", reach.why);
     }
   }
+  return terrain;
 }
+}  // namespace
+
+void CheckPlannable(const Problem& problem) { CheckedTerrain(problem); }
 
 /// Stage 0 of the srbd_phase planner: the stage-1 problem (`options`) on a smoothed copy of
 /// the terrain (heights averaged over +-kStage0Smoothing, a C2 B-spline). Edges, steps and
@@ -216,7 +225,7 @@ std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terra
 }
 
 PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
-  CheckPlannable(input);
+  std::unique_ptr<Terrain> checked = CheckedTerrain(input);
   switch (input.formulation) {
     case Formulation::kZmpVertex: return PlanZmpVertex(input, progress);
     case Formulation::kZmpFootholds: return PlanZmpFootholds(input, progress);
@@ -225,7 +234,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   PlanResult result;
   result.problem = input;
   Problem& p = result.problem;
-  const std::unique_ptr<Terrain> terrain = MakeTerrain(p.terrain);  // checked above
+  const std::unique_ptr<Terrain> terrain = std::move(checked);  // of p.terrain
   ResolveNominal(p, *terrain);
   const ContactSchedule schedule = ResolveSchedule(p);
 
