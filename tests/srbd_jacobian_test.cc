@@ -125,6 +125,24 @@ std::vector<Case> AllCases() {
 INSTANTIATE_TEST_SUITE_P(AllConstraints, SrbdJacobianTest, ::testing::ValuesIn(AllCases()),
                          CaseName);
 
+/// The swing rows against the slope-limited envelope of the planner's stage 2 (the cases
+/// above use the dilated one): stairs and the chimney, whose walls are no steeper than the
+/// limit and so are the envelope themselves.
+TEST(SrbdJacobianSlopeLimitedEnvelope, MatchesFiniteDifferences) {
+  for (TerrainType t : {TerrainType::kStairs, TerrainType::kChimney}) {
+    const Problem problem = testing::TestProblem("monoped", t, 1.6, 1.2, "hop", 2, true);
+    const auto terrain = MakeTerrain(problem.terrain);
+    SrbdPhaseFormulation::Options o = AllConstraints();
+    o.swing_envelope_slope = 5.0;
+    SrbdPhaseFormulation f(problem, *terrain, problem.gait.phases, o);
+    const auto bad = CheckJacobian(f.nlp(), RandomPoint(f.nlp(), 6), 1e-6);
+    for (const auto& m : bad)
+      ADD_FAILURE() << TerrainTypeName(t) << ": " << m.constraint << " row " << m.row << " / "
+                    << m.variable << " col " << m.col << ": analytic " << m.analytic
+                    << " numeric " << m.numeric << " error " << m.error;
+  }
+}
+
 /// The checker itself must catch a wrong Jacobian.
 class WrongConstraint : public ConstraintSet {
  public:

@@ -34,6 +34,10 @@ constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a
 // above an upper envelope of the terrain that rises this far before every edge (Check rounds
 // in docs/formulation-srbd-phase.md).
 constexpr double kRoundEnvelopeDilation = 0.03;
+// [-] Slope of the ramps of stage 2's swing envelope (79 deg): a face no steeper than this
+// (a slope, a hill, the chimney walls of slope 3) is the envelope itself, a steeper one or a
+// step gets a ramp of this slope in front of it (EnvelopeTerrain::SlopeLimited).
+constexpr double kSwingEnvelopeSlope = 5.0;
 
 /// Sets the bounds of each listed variable (the variables of all srbd_phase NLPs of one task
 /// are the same, whatever their constraint options).
@@ -275,6 +279,14 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   full_options.swing_clearance =
       mode == SwingClearanceConfig::Mode::kOn ||
       (mode == SwingClearanceConfig::Mode::kAuto && p.terrain.type != TerrainType::kFlat);
+  // The swings of stage 2 (and of the check rounds until one adds clearance rows, below)
+  // stay above the slope-limited envelope of the terrain (kSwingEnvelopeSlope): the terrain
+  // itself wherever it is no steeper, a ramp in front of every step and steeper face, so a
+  // clearance row at a riser has a gradient that says how far back the swing must stay
+  // (the terrain's own height is flat up to the riser). Measured in session 9: anymal_stairs
+  // 255 -> 137 iterations, 43 -> 44 of the issue-6 sweep's 60 goals.
+  full_options.swing_envelope = full_options.swing_clearance;
+  full_options.swing_envelope_slope = kSwingEnvelopeSlope;
   SrbdPhaseFormulation full(p, *terrain, schedule, full_options);
   // Whether the stage-1 plan already solves the full problem, judged on its rows and its
   // own bounds (the even-ground bounds below are a choice of the planner for the later
@@ -354,6 +366,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     if (!clearance_cuts.empty()) {
       round_options.swing_envelope = true;
       round_options.swing_envelope_dilation = kRoundEnvelopeDilation;
+      round_options.swing_envelope_slope = 0;  // the dilated kind, see kRoundEnvelopeDilation
     }
     if (extra_rows() == rows_before)
       break;  // nothing new to add: the same problem again would end the same way

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "terrain/bicubic_bspline.h"
 
@@ -35,14 +36,27 @@ std::vector<double> Filter(const std::vector<double>& a, int nx, int ny, int k, 
   return out;
 }
 
+/// In place: a[i] = max_q a[q] - step |i - q| along each row (x) and then each column (y),
+/// two linear scans per line (the L1 distance makes the 2D maximum separable).
+void LimitSlope(std::vector<double>& a, int nx, int ny, double step) {
+  auto scan = [&](size_t first, size_t stride, int n) {
+    for (int k = 1; k < n; ++k) {
+      double& v = a[first + k * stride];
+      v = std::max(v, a[first + (k - 1) * stride] - step);
+    }
+    for (int k = n - 2; k >= 0; --k) {
+      double& v = a[first + k * stride];
+      v = std::max(v, a[first + (k + 1) * stride] - step);
+    }
+  };
+  for (int j = 0; j < ny; ++j) scan(static_cast<size_t>(j) * nx, 1, nx);
+  for (int i = 0; i < nx; ++i) scan(static_cast<size_t>(i), static_cast<size_t>(nx), ny);
+}
+
 }  // namespace
 
-EnvelopeTerrain::EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen::Vector2d hi,
-                                 double resolution, double dilation, double smoothing)
-    : Terrain(base.friction()), base_(base), res_(resolution) {
-  const int kd = std::max(0, static_cast<int>(std::ceil(dilation / res_ - 1e-9)));
-  const int ks = std::max(0, static_cast<int>(std::floor(smoothing / res_ + 1e-9)));
-  const int margin = kd + ks + 3;
+std::vector<double> EnvelopeTerrain::Sample(Eigen::Vector2d lo, Eigen::Vector2d hi,
+                                            int margin) {
   origin_ = lo - margin * res_ * Eigen::Vector2d::Ones();
   nx_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / res_)) + 2 * margin + 1;
   ny_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / res_)) + 2 * margin + 1;
@@ -51,6 +65,47 @@ EnvelopeTerrain::EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen:
     for (int i = 0; i < nx_; ++i)
       h[static_cast<size_t>(j) * nx_ + i] =
           base_.Height(origin_.x() + i * res_, origin_.y() + j * res_);
+  return h;
+}
+
+EnvelopeTerrain::EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen::Vector2d hi,
+                                 double resolution, SlopeLimit limit)
+    : Terrain(base.friction()), base_(base), res_(resolution) {
+  // The margin holds the ramps in front of what lies just outside the rectangle (up to 3
+  // cells; beyond the rectangle the envelope is the terrain itself anyway).
+  const std::vector<double> h = Sample(lo, hi, 3);
+  const double step = limit.max_slope * res_;
+  // Where two neighbouring samples differ by more than the limit allows, the edge lies
+  // somewhere between them: the lower one is raised to the higher, so that the ramp starts
+  // beyond the edge and not one cell before it (on the high side the terrain still has its
+  // full height up to the edge).
+  c_ = h;
+  auto raise = [&](size_t a, size_t b) {
+    if (h[a] - h[b] > step) c_[b] = std::max(c_[b], h[a]);
+    if (h[b] - h[a] > step) c_[a] = std::max(c_[a], h[b]);
+  };
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      const size_t k = static_cast<size_t>(j) * nx_ + i;
+      if (i + 1 < nx_) raise(k, k + 1);
+      if (j + 1 < ny_) raise(k, k + static_cast<size_t>(nx_));
+    }
+  LimitSlope(c_, nx_, ny_, step);
+}
+
+EnvelopeTerrain EnvelopeTerrain::SlopeLimited(const Terrain& base, Eigen::Vector2d lo,
+                                              Eigen::Vector2d hi, double resolution,
+                                              double max_slope) {
+  if (!(max_slope > 0)) throw std::invalid_argument("EnvelopeTerrain: max_slope must be > 0");
+  return EnvelopeTerrain(base, lo, hi, resolution, SlopeLimit{max_slope});
+}
+
+EnvelopeTerrain::EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen::Vector2d hi,
+                                 double resolution, double dilation, double smoothing)
+    : Terrain(base.friction()), base_(base), res_(resolution) {
+  const int kd = std::max(0, static_cast<int>(std::ceil(dilation / res_ - 1e-9)));
+  const int ks = std::max(0, static_cast<int>(std::floor(smoothing / res_ + 1e-9)));
+  const std::vector<double> h = Sample(lo, hi, kd + ks + 3);
   c_ = Filter(Filter(h, nx_, ny_, kd, true), nx_, ny_, ks, false);
 }
 

@@ -20,10 +20,23 @@ namespace towr {
 /// of slope s it lies about s * dilation above the plane. Outside the rectangle it is the
 /// original terrain. With dilation 0 it is not an envelope but a smoothed copy (the planner's
 /// stage 0): steps become ramps of 2 `smoothing`, planes stay planes.
+///
+/// A second kind (SlopeLimited): step 2 is instead the least surface above h whose slope
+/// along x and y is at most `max_slope`, h1(p) = max_q h(q) - max_slope |p - q|_1 over the
+/// grid, after raising the lower of two neighbouring samples that differ by more than
+/// max_slope * resolution to the higher one (the edge lies between them). Where h is no
+/// steeper than the limit (planes, slopes, hills, the chimney walls of slope 3) it is h
+/// itself; a step or an edge steeper than it becomes a ramp of that slope in front of it (a
+/// 0.2 m stair with slope 5: 4 cm, plus one cell). No averaging: the B-spline alone rounds
+/// the top of a ramp by at most max_slope * resolution / 6 (8 mm for slope 5 on the 1 cm
+/// grid).
 class EnvelopeTerrain : public Terrain {
  public:
   EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen::Vector2d hi,
                   double resolution, double dilation, double smoothing);
+  /// The slope-limited envelope (above); max_slope > 0.
+  static EnvelopeTerrain SlopeLimited(const Terrain& base, Eigen::Vector2d lo,
+                                      Eigen::Vector2d hi, double resolution, double max_slope);
 
   double Height(double x, double y) const override;
   Eigen::Vector2d Gradient(double x, double y) const override;
@@ -32,6 +45,14 @@ class EnvelopeTerrain : public Terrain {
  private:
   /// Value, gradient and Hessian at (x, y); false outside the spline's domain.
   bool Eval(double x, double y, double* h, Eigen::Vector2d* g, Eigen::Matrix2d* H) const;
+
+  struct SlopeLimit {
+    double max_slope;
+  };
+  EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen::Vector2d hi,
+                  double resolution, SlopeLimit limit);
+  /// Samples base_ on the grid (origin_, nx_, ny_ set from lo, hi and `margin` cells).
+  std::vector<double> Sample(Eigen::Vector2d lo, Eigen::Vector2d hi, int margin);
 
   const Terrain& base_;
   Eigen::Vector2d origin_;  ///< world xy of control point (0, 0)

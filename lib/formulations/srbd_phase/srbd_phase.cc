@@ -196,8 +196,11 @@ SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain
     // smoothing + 2 cells, the least with which the envelope is >= the terrain.
     const TaskBox box = TaskBoxOf(problem);
     const double dilation = std::max(options_.swing_envelope_dilation, 3 * box.resolution);
-    envelope_ = std::make_unique<EnvelopeTerrain>(terrain, box.lo, box.hi, box.resolution,
-                                                  dilation, box.resolution);
+    envelope_ = options_.swing_envelope_slope > 0
+                    ? std::make_unique<EnvelopeTerrain>(EnvelopeTerrain::SlopeLimited(
+                          terrain, box.lo, box.hi, box.resolution, options_.swing_envelope_slope))
+                    : std::make_unique<EnvelopeTerrain>(terrain, box.lo, box.hi, box.resolution,
+                                                        dilation, box.resolution);
     model_->swing_terrain = envelope_.get();
   }
   AddVariables();

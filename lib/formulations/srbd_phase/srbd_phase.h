@@ -60,6 +60,10 @@ class SrbdPhaseFormulation {
     /// [m] how far before an edge the envelope's ramp starts (at least 3 grid cells, the
     /// least with which the envelope lies above the terrain).
     double swing_envelope_dilation = 0;
+    /// If > 0, the envelope is instead the slope-limited one (EnvelopeTerrain::SlopeLimited):
+    /// the terrain itself wherever it is no steeper than this, a ramp of this slope in front
+    /// of steeper faces and steps; the dilation is then unused.
+    double swing_envelope_slope = 0;
     /// Lift-off and touch-down accelerations point out of the terrain (swing_ends). Off in
     /// the planner for now: it lets anymal_block converge (199 iterations, 6 cm penetration
     /// left) but pushes anymal_slope's angular residual over the limit (3.68 rad/s^2).
