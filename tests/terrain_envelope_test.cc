@@ -69,7 +69,7 @@ TEST(EnvelopeTerrain, LiesAboveTheTerrainWhenDilated) {
 }
 
 TEST(SlopeLimitedEnvelope, IsTheTerrainWhereItIsNoSteeperThanTheLimit) {
-  // The 35 deg slope (0.7) and its crest, and the 72 deg chimney wall (slope 3.08), under a
+  // The 35 deg slope (0.7) and its crest, and the 72 deg chimney wall (slope 3), under a
   // limit of 5: the envelope is the terrain itself, to the B-spline's rounding of the kinks.
   const auto slope = MakeTerrain(DefaultTerrainConfig(TerrainType::kSlope));
   const EnvelopeTerrain e = EnvelopeTerrain::SlopeLimited(*slope, {0, -1}, {4, 1}, 0.01, 5.0);
@@ -85,7 +85,7 @@ TEST(SlopeLimitedEnvelope, IsTheTerrainWhereItIsNoSteeperThanTheLimit) {
   // (Away from the chimney's ends, where the walls and the floor start with a jump.)
   for (double y = 0.3; y <= 0.9; y += 0.05)
     for (double x : {1.5, 1.9})
-      EXPECT_NEAR(c.Height(x, y), chimney->Height(x, y), 0.003) << x << ", " << y;
+      EXPECT_NEAR(c.Height(x, y), chimney->Height(x, y), 1e-9) << x << ", " << y;
 }
 
 TEST(SlopeLimitedEnvelope, PutsARampOfTheLimitInFrontOfASteeperStep) {

@@ -164,8 +164,8 @@ void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
 }
 
 namespace {
-/// CheckPlannable, returning the terrain it built (Plan solves on it: a height map is read
-/// and fitted once per solve, not twice).
+/// CheckPlannable, returning the terrain it built (Plan solves on it instead of building
+/// the same terrain again; the loader's own checks build it before).
 std::unique_ptr<Terrain> CheckedTerrain(const Problem& problem) {
   if (problem.formulation == Formulation::kZmpVertex) CheckZmpVertex(problem);
   if (problem.formulation == Formulation::kZmpFootholds) CheckZmpFootholds(problem);
@@ -270,8 +270,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   const bool stopped = zero && zero->status == kStatusInterrupted;
   SolverResult first = stopped ? *zero : solve(relaxed.nlp());
   if (zero && !stopped) AddEffort(first, *zero);
-  // Default options: no swing envelope and no swing-ends rows yet; measured, neither makes
-  // the benchmark set better as a whole (docs/formulation-srbd-phase.md).
+  // Default options: no swing-ends rows; measured, they do not make the benchmark set
+  // better as a whole (docs/formulation-srbd-phase.md).
   // swing_clearance.enabled: auto = on unless the terrain is flat (a swing over flat ground
   // has its nodes above it; the check still reports a dip between them).
   SrbdPhaseFormulation::Options full_options;

@@ -71,18 +71,23 @@ std::vector<double> EnvelopeTerrain::Sample(Eigen::Vector2d lo, Eigen::Vector2d 
 EnvelopeTerrain::EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen::Vector2d hi,
                                  double resolution, SlopeLimit limit)
     : Terrain(base.friction()), base_(base), res_(resolution) {
-  // The margin holds the ramps in front of what lies just outside the rectangle (up to 3
-  // cells; beyond the rectangle the envelope is the terrain itself anyway).
+  // A 3-cell margin, as the dilated kind's least: a step up to 3 cells outside the
+  // rectangle still casts its ramp into it (a taller one's ramp reaches farther and is cut
+  // there; the planner's task box is padded by the legs' reach plus 0.5 m). Beyond the
+  // spline's domain the envelope is the terrain itself.
   const std::vector<double> h = Sample(lo, hi, 3);
   const double step = limit.max_slope * res_;
   // Where two neighbouring samples differ by more than the limit allows, the edge lies
-  // somewhere between them: the lower one is raised to the higher, so that the ramp starts
-  // beyond the edge and not one cell before it (on the high side the terrain still has its
-  // full height up to the edge).
+  // somewhere between them, and on the high side the terrain keeps its full height up to
+  // it: the lower sample is raised to the higher, so that the envelope has the full height
+  // from the last sample before a rise (the first after a drop) on and its ramp lies wholly
+  // on the low side. (Without, the spline there would be up to one cell's ramp too low.)
+  // The tolerance keeps a face of exactly the limit's slope as it is.
+  const double jump = step * (1 + 1e-9);
   c_ = h;
   auto raise = [&](size_t a, size_t b) {
-    if (h[a] - h[b] > step) c_[b] = std::max(c_[b], h[a]);
-    if (h[b] - h[a] > step) c_[a] = std::max(c_[a], h[b]);
+    if (h[a] - h[b] > jump) c_[b] = std::max(c_[b], h[a]);
+    if (h[b] - h[a] > jump) c_[a] = std::max(c_[a], h[b]);
   };
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i) {

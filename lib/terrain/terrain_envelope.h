@@ -21,15 +21,18 @@ namespace towr {
 /// original terrain. With dilation 0 it is not an envelope but a smoothed copy (the planner's
 /// stage 0): steps become ramps of 2 `smoothing`, planes stay planes.
 ///
-/// A second kind (SlopeLimited): step 2 is instead the least surface above h whose slope
-/// along x and y is at most `max_slope`, h1(p) = max_q h(q) - max_slope |p - q|_1 over the
-/// grid, after raising the lower of two neighbouring samples that differ by more than
-/// max_slope * resolution to the higher one (the edge lies between them). Where h is no
-/// steeper than the limit (planes, slopes, hills, the chimney walls of slope 3) it is h
-/// itself; a step or an edge steeper than it becomes a ramp of that slope in front of it (a
-/// 0.2 m stair with slope 5: 4 cm, plus one cell). No averaging: the B-spline alone rounds
-/// the top of a ramp by at most max_slope * resolution / 6 (8 mm for slope 5 on the 1 cm
-/// grid).
+/// A second kind (SlopeLimited): step 2 is instead the least surface above the samples
+/// whose slope along x and along y is at most `max_slope`, h1(p) = max_q h(q) - max_slope
+/// |p - q|_1 over the grid, after raising the lower of two neighbouring samples that differ
+/// by more than max_slope * resolution to the higher one (the edge lies between them). It
+/// is h itself wherever h's slopes along x and y are at most the limit and no steeper
+/// feature lies within (its height difference) / max_slope (planes, slopes, hills, the
+/// chimney walls of slope 3); a step or a steeper face gets a ramp of that slope along x
+/// or y in front of it (a 0.2 m stair with slope 5: 4 cm plus one cell; across a diagonal
+/// edge the ramp is steeper, up to sqrt(2) max_slope). No averaging: the B-spline alone
+/// rounds a kink by (change of slope) * resolution / 6 below the samples: 8 mm where a
+/// ramp of slope 5 meets a flat top on the 1 cm grid, twice that on a ridge of two such
+/// ramps, more at a peak, and proportionally more on the coarser grid of large tasks.
 class EnvelopeTerrain : public Terrain {
  public:
   EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen::Vector2d hi,

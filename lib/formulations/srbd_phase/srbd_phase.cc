@@ -156,7 +156,9 @@ TaskBox TaskBoxOf(const Problem& problem) {
 FootholdRegions EvenGround(const Problem& problem, const Terrain& terrain) {
   constexpr double kEdgeSlope = 10.0;  // a face steeper than atan(10) = 84 deg is an edge
   // [m] footholds keep this far from edges: at least the planner's round envelope dilation
-  // plus smoothing (3 + 1 cm), so that a bounded foothold stands outside the envelope's ramp.
+  // plus smoothing (3 + 1 cm), so that a bounded foothold stands outside that envelope's
+  // ramp. (Stage 2's slope-limited envelope ramps reach farther in front of tall risers and
+  // after drops: a swing that lands there comes down from above the ramp.)
   constexpr double kEdgeMargin = 0.04;
   const TaskBox box = TaskBoxOf(problem);
   return FootholdRegions(terrain, box.lo, box.hi, box.resolution, kEdgeSlope, kEdgeMargin);

@@ -44,8 +44,9 @@ std::vector<VariableBound> EvenGroundBounds(const SrbdModel& model, const Eigen:
 /// sampled trajectory.
 class SrbdPhaseFormulation {
  public:
-  /// Which constraint sets to build. The defaults are what the planner uses (docs explain
-  /// the measurements behind each choice); the Jacobian tests switch everything on.
+  /// Which constraint sets to build. The planner's stages choose among them
+  /// (lib/planner/planner.cc; the docs explain the measurements behind each choice); the
+  /// Jacobian tests switch everything on.
   struct Options {
     /// Keep swinging feet above the terrain between the nodes (swing_clearance).
     bool swing_clearance = true;
