@@ -4,6 +4,7 @@
 #include "terrain/terrain_envelope.h"
 
 #include <cmath>
+#include <initializer_list>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -41,20 +42,25 @@ TEST(SmoothedTerrain, TurnsAStepIntoARampWithAGradient) {
   EXPECT_DOUBLE_EQ(s.Height(5.0, 0), stairs->Height(5.0, 0));
 }
 
-TEST(SmoothedTerrain, DerivativesMatchFiniteDifferences) {
-  const auto stairs = Stairs();
-  const EnvelopeTerrain s(*stairs, {0, -1}, {3, 1}, 0.01, 0.0, 0.05);
+/// Gradient and Hessian of `t` against central differences at (x, 0.013) for each x.
+void ExpectDerivativesMatch(const Terrain& t, std::initializer_list<double> xs) {
   const double h = 1e-6;
-  for (double x : {0.963, 0.998, 1.021, 1.387, 1.412}) {
+  for (double x : xs) {
     const double y = 0.013;
-    const Eigen::Vector2d g = s.Gradient(x, y);
-    EXPECT_NEAR(g.x(), (s.Height(x + h, y) - s.Height(x - h, y)) / (2 * h), 1e-5) << x;
-    EXPECT_NEAR(g.y(), (s.Height(x, y + h) - s.Height(x, y - h)) / (2 * h), 1e-5) << x;
-    const Eigen::Matrix2d H = s.Hessian(x, y);
-    const Eigen::Vector2d gx = (s.Gradient(x + h, y) - s.Gradient(x - h, y)) / (2 * h);
+    const Eigen::Vector2d g = t.Gradient(x, y);
+    EXPECT_NEAR(g.x(), (t.Height(x + h, y) - t.Height(x - h, y)) / (2 * h), 1e-5) << x;
+    EXPECT_NEAR(g.y(), (t.Height(x, y + h) - t.Height(x, y - h)) / (2 * h), 1e-5) << x;
+    const Eigen::Matrix2d H = t.Hessian(x, y);
+    const Eigen::Vector2d gx = (t.Gradient(x + h, y) - t.Gradient(x - h, y)) / (2 * h);
     EXPECT_NEAR(H(0, 0), gx.x(), 1e-3 * std::max(1.0, std::abs(gx.x()))) << x;
     EXPECT_NEAR(H(0, 1), gx.y(), 1e-3 * std::max(1.0, std::abs(gx.y()))) << x;
   }
+}
+
+TEST(SmoothedTerrain, DerivativesMatchFiniteDifferences) {
+  const auto stairs = Stairs();
+  const EnvelopeTerrain s(*stairs, {0, -1}, {3, 1}, 0.01, 0.0, 0.05);
+  ExpectDerivativesMatch(s, {0.963, 0.998, 1.021, 1.387, 1.412});
 }
 
 TEST(EnvelopeTerrain, LiesAboveTheTerrainWhenDilated) {
@@ -117,13 +123,7 @@ TEST(SlopeLimitedEnvelope, PutsARampOfTheLimitInFrontOfASteeperStep) {
 TEST(SlopeLimitedEnvelope, DerivativesMatchFiniteDifferences) {
   const auto stairs = Stairs();
   const EnvelopeTerrain e = EnvelopeTerrain::SlopeLimited(*stairs, {0, -1}, {3, 1}, 0.01, 5.0);
-  const double h = 1e-6;
-  for (double x : {0.973, 0.998, 1.387, 2.413, 2.452}) {
-    const double y = 0.013;
-    const Eigen::Vector2d g = e.Gradient(x, y);
-    EXPECT_NEAR(g.x(), (e.Height(x + h, y) - e.Height(x - h, y)) / (2 * h), 1e-5) << x;
-    EXPECT_NEAR(g.y(), (e.Height(x, y + h) - e.Height(x, y - h)) / (2 * h), 1e-5) << x;
-  }
+  ExpectDerivativesMatch(e, {0.973, 0.998, 1.387, 2.413, 2.452});
 }
 
 }  // namespace
