@@ -151,5 +151,30 @@ TEST(DynamicsExcess, CutsEveryPieceWhereTheResidualIsAboveTheLimit) {
   EXPECT_TRUE(DynamicsExcess(m, x, grid, 9.9, 1.0).empty());
 }
 
+TEST(DynamicsExcess, RefinesAtAnInnerPointNotTakenYet) {
+  StandingTask task;
+  const SrbdModel& m = task.formulation.model();
+  Eigen::VectorXd x = task.formulation.nlp().InitialGuess();
+  for (const auto& v : task.formulation.nlp().variables())
+    if (v.name.rfind("force_", 0) == 0) x.segment(v.offset, v.size()).setZero();
+  const std::vector<double> grid = TimeGrid(m.horizon, 0.1);
+  // Every mid-point taken: one inner point per interval, inside it and not its mid-point.
+  std::vector<double> taken = DynamicsExcess(m, x, grid, 9.7, 1.0);
+  const std::vector<double> refined = DynamicsExcess(m, x, grid, 9.7, 1.0, &taken);
+  ASSERT_EQ(refined.size(), grid.size() - 1);
+  for (size_t k = 0; k < refined.size(); ++k) {
+    EXPECT_GT(refined[k], grid[k]);
+    EXPECT_LT(refined[k], grid[k + 1]);
+    EXPECT_GT(std::abs(refined[k] - taken[k]), 1e-3) << k;
+  }
+  // With the first interval's five inner points all taken, it gets no more.
+  for (int j = 1; j <= 5; ++j) taken.push_back(grid[0] + (grid[1] - grid[0]) * j / 6);
+  const std::vector<double> rest = DynamicsExcess(m, x, grid, 9.7, 1.0, &taken);
+  ASSERT_EQ(rest.size(), grid.size() - 2);
+  EXPECT_GT(rest.front(), grid[1]);
+  // Below the limits nothing is returned, taken or not.
+  EXPECT_TRUE(DynamicsExcess(m, x, grid, 9.9, 1.0, &taken).empty());
+}
+
 }  // namespace
 }  // namespace towr

@@ -368,6 +368,15 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       round_options.swing_envelope_dilation = kRoundEnvelopeDilation;
       round_options.swing_envelope_slope = 0;  // the dilated kind, see kRoundEnvelopeDilation
     }
+    // Every interval whose residual is too large already has its mid-point row: refine
+    // them at their worst inner point instead (stairs at (2.1, -0.2) stopped here with an
+    // angular RMS of 3.01 against 3).
+    if (extra_rows() == rows_before && !dyn_cuts.empty())
+      AppendMissing(round_options.extra_dynamics,
+                    DynamicsExcess(model, result.solver.x,
+                                   TimeGrid(p.duration, p.discretization.dt_dynamics),
+                                   p.verify.lin_residual_rms, p.verify.ang_residual_rms,
+                                   &round_options.extra_dynamics));
     if (extra_rows() == rows_before)
       break;  // nothing new to add: the same problem again would end the same way
     rounds.push_back(std::make_unique<SrbdPhaseFormulation>(p, *terrain, schedule, round_options));

@@ -929,7 +929,7 @@ std::vector<PiecePoint> ClearanceExcess(const SrbdModel& m, const Eigen::VectorX
 
 std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
                                    const std::vector<double>& times, double lin_limit,
-                                   double ang_limit) {
+                                   double ang_limit, const std::vector<double>* taken) {
   constexpr int kInner = 5;
   std::vector<double> probe;
   for (size_t k = 0; k + 1 < times.size(); ++k)
@@ -942,18 +942,35 @@ std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
   // I_W^-1 = R I_B^-1 R^T, i.e. |I_B^-1 R^T g_ang|.
   const Mat3 inv_inertia = m.robot.inertia_B.inverse();
   PhaseSpline::Eval ang_eval = m.base_ang.MakeEval();
+  auto is_taken = [&](double t) {
+    for (double u : *taken)
+      if (std::abs(u - t) <= 1e-9) return true;
+    return false;
+  };
   std::vector<double> cuts;
   for (size_t k = 0; k + 1 < times.size(); ++k) {
     double lin = 0, ang = 0;
+    double worst = -1;  // largest residual relative to the limits of an inner point not taken
+    int worst_j = -1;
     for (int j = 0; j < kInner; ++j) {
       const int r = 6 * static_cast<int>(k * kInner + j);
       m.base_ang.Evaluate(x, probe[k * kInner + j], ang_eval);
       const Mat3 R = EulerZyx(ang_eval.value[0]).R;
-      lin += g.segment<3>(r).squaredNorm() / kInner;
-      ang += (inv_inertia * (R.transpose() * g.segment<3>(r + 3))).squaredNorm() / kInner;
+      const double lin_j = g.segment<3>(r).squaredNorm();
+      const double ang_j = (inv_inertia * (R.transpose() * g.segment<3>(r + 3))).squaredNorm();
+      lin += lin_j / kInner;
+      ang += ang_j / kInner;
+      const double rel = std::max(std::sqrt(lin_j) / lin_limit, std::sqrt(ang_j) / ang_limit);
+      if (taken && rel > worst && !is_taken(probe[k * kInner + j])) {
+        worst = rel;
+        worst_j = j;
+      }
     }
-    if (std::sqrt(lin) > lin_limit || std::sqrt(ang) > ang_limit)
+    if (std::sqrt(lin) <= lin_limit && std::sqrt(ang) <= ang_limit) continue;
+    if (!taken)
       cuts.push_back(0.5 * (times[k] + times[k + 1]));
+    else if (worst_j >= 0)
+      cuts.push_back(probe[k * kInner + worst_j]);
   }
   return cuts;
 }
