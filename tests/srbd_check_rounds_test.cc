@@ -3,6 +3,8 @@
 // planner's check rounds add rows at.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "formulations/srbd_phase/srbd_constraints.h"
 #include "formulations/srbd_phase/srbd_phase.h"
 #include "test_problems.h"
@@ -137,13 +139,19 @@ TEST(ClearanceExcess, FindsASwingThroughTheGround) {
   EXPECT_NEAR(g.minCoeff(), -0.1, 1e-4);  // one scan step from the node, 0.1 m deep
 }
 
+/// The standing task's initial guess with no force at all: the base at rest falls, the
+/// linear residual is g in every piece.
+Eigen::VectorXd WithoutForces(const StandingTask& task) {
+  Eigen::VectorXd x = task.formulation.nlp().InitialGuess();
+  for (const auto& v : task.formulation.nlp().variables())
+    if (v.name.rfind("force_", 0) == 0) x.segment(v.offset, v.size()).setZero();
+  return x;
+}
+
 TEST(DynamicsExcess, CutsEveryPieceWhereTheResidualIsAboveTheLimit) {
   StandingTask task;
   const SrbdModel& m = task.formulation.model();
-  Eigen::VectorXd x = task.formulation.nlp().InitialGuess();
-  // No force at all: the base at rest falls, the linear residual is g in every piece.
-  for (const auto& v : task.formulation.nlp().variables())
-    if (v.name.rfind("force_", 0) == 0) x.segment(v.offset, v.size()).setZero();
+  const Eigen::VectorXd x = WithoutForces(task);
   const std::vector<double> grid = TimeGrid(m.horizon, 0.1);
   const std::vector<double> all = DynamicsExcess(m, x, grid, 9.7, 1.0);
   ASSERT_EQ(all.size(), grid.size() - 1);
@@ -154,12 +162,11 @@ TEST(DynamicsExcess, CutsEveryPieceWhereTheResidualIsAboveTheLimit) {
 TEST(DynamicsExcess, RefinesAtAnInnerPointNotTakenYet) {
   StandingTask task;
   const SrbdModel& m = task.formulation.model();
-  Eigen::VectorXd x = task.formulation.nlp().InitialGuess();
-  for (const auto& v : task.formulation.nlp().variables())
-    if (v.name.rfind("force_", 0) == 0) x.segment(v.offset, v.size()).setZero();
+  const Eigen::VectorXd x = WithoutForces(task);
   const std::vector<double> grid = TimeGrid(m.horizon, 0.1);
   // Every mid-point taken: one inner point per interval, inside it and not its mid-point.
   std::vector<double> taken = DynamicsExcess(m, x, grid, 9.7, 1.0);
+  ASSERT_EQ(taken.size(), grid.size() - 1);
   const std::vector<double> refined = DynamicsExcess(m, x, grid, 9.7, 1.0, &taken);
   ASSERT_EQ(refined.size(), grid.size() - 1);
   for (size_t k = 0; k < refined.size(); ++k) {

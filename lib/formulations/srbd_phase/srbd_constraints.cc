@@ -1,6 +1,7 @@
 #include "formulations/srbd_phase/srbd_constraints.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
