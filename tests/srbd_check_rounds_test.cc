@@ -167,7 +167,7 @@ TEST(DynamicsExcess, RefinesAtAnInnerPointNotTakenYet) {
   // Every mid-point taken: one inner point per interval, inside it and not its mid-point.
   std::vector<double> taken = DynamicsExcess(m, x, grid, 9.7, 1.0);
   ASSERT_EQ(taken.size(), grid.size() - 1);
-  const std::vector<double> refined = DynamicsExcess(m, x, grid, 9.7, 1.0, &taken);
+  const std::vector<double> refined = DynamicsExcess(m, x, grid, 9.7, 1.0, taken);
   ASSERT_EQ(refined.size(), grid.size() - 1);
   for (size_t k = 0; k < refined.size(); ++k) {
     EXPECT_GT(refined[k], grid[k]);
@@ -176,11 +176,11 @@ TEST(DynamicsExcess, RefinesAtAnInnerPointNotTakenYet) {
   }
   // With the first interval's five inner points all taken, it gets no more.
   for (int j = 1; j <= 5; ++j) taken.push_back(grid[0] + (grid[1] - grid[0]) * j / 6);
-  const std::vector<double> rest = DynamicsExcess(m, x, grid, 9.7, 1.0, &taken);
+  const std::vector<double> rest = DynamicsExcess(m, x, grid, 9.7, 1.0, taken);
   ASSERT_EQ(rest.size(), grid.size() - 2);
   EXPECT_GT(rest.front(), grid[1]);
   // Below the limits nothing is returned, taken or not.
-  EXPECT_TRUE(DynamicsExcess(m, x, grid, 9.9, 1.0, &taken).empty());
+  EXPECT_TRUE(DynamicsExcess(m, x, grid, 9.9, 1.0, taken).empty());
 }
 
 }  // namespace

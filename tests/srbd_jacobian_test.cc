@@ -41,7 +41,8 @@ Eigen::VectorXd RandomPoint(const Nlp& nlp, unsigned seed) {
 /// clearance points on foot 0's first swing, pieces 1 and 2 after its first stance).
 SrbdPhaseFormulation::Options AllConstraints() {
   SrbdPhaseFormulation::Options o;
-  o.swing_clearance = o.swing_shape = o.swing_envelope = o.swing_ends = true;
+  o.swing_clearance = o.swing_shape = o.swing_ends = true;
+  o.swing_envelope = SrbdPhaseFormulation::SwingEnvelope::kDilated;
   o.extra_range_of_motion = {{0.37, 0}, {1.13, 0}};
   o.extra_dynamics = {0.0125, 0.8125, 1.5875};
   o.extra_clearance = {{0, 1, 0.37}, {0, 2, 0.81}};
@@ -133,6 +134,7 @@ TEST(SrbdJacobianSlopeLimitedEnvelope, MatchesFiniteDifferences) {
     const Problem problem = testing::TestProblem("monoped", t, 1.6, 1.2, "hop", 2, true);
     const auto terrain = MakeTerrain(problem.terrain);
     SrbdPhaseFormulation::Options o = AllConstraints();
+    o.swing_envelope = SrbdPhaseFormulation::SwingEnvelope::kSlopeLimited;
     o.swing_envelope_slope = 5.0;
     SrbdPhaseFormulation f(problem, *terrain, problem.gait.phases, o);
     const auto bad = CheckJacobian(f.nlp(), RandomPoint(f.nlp(), 6), 1e-6);

@@ -285,7 +285,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // clearance row at a riser has a gradient that says how far back the swing must stay
   // (the terrain's own height is flat up to the riser). Measured in session 9: anymal_stairs
   // 255 -> 137 iterations, 43 -> 44 of the issue-6 sweep's 60 goals.
-  full_options.swing_envelope = full_options.swing_clearance;
+  using SwingEnvelope = SrbdPhaseFormulation::SwingEnvelope;
+  full_options.swing_envelope =
+      full_options.swing_clearance ? SwingEnvelope::kSlopeLimited : SwingEnvelope::kNone;
   full_options.swing_envelope_slope = kSwingEnvelopeSlope;
   SrbdPhaseFormulation full(p, *terrain, schedule, full_options);
   // Whether the stage-1 plan already solves the full problem, judged on its rows and its
@@ -351,7 +353,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
         check->ang_residual_rms > p.verify.ang_residual_rms)
       dyn_cuts = DynamicsExcess(model, result.solver.x,
                                 TimeGrid(p.duration, p.discretization.dt_dynamics),
-                                p.verify.lin_residual_rms, p.verify.ang_residual_rms);
+                                p.verify.lin_residual_rms, p.verify.ang_residual_rms,
+                                round_options.extra_dynamics);
     if (p.solver.max_cpu_time - result.solver.cpu_time_s < 1.0 ||
         p.solver.max_iter - result.solver.iterations < 1)
       break;
@@ -364,19 +367,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     AppendMissing(round_options.extra_dynamics, dyn_cuts);
     AppendMissing(round_options.extra_clearance, clearance_cuts);
     if (!clearance_cuts.empty()) {
-      round_options.swing_envelope = true;
+      round_options.swing_envelope = SwingEnvelope::kDilated;
       round_options.swing_envelope_dilation = kRoundEnvelopeDilation;
-      round_options.swing_envelope_slope = 0;  // the dilated kind, see kRoundEnvelopeDilation
     }
-    // Every interval whose residual is too large already has its mid-point row: refine
-    // them at their worst inner point instead (stairs at (2.1, -0.2) stopped here with an
-    // angular RMS of 3.01 against 3).
-    if (extra_rows() == rows_before && !dyn_cuts.empty())
-      AppendMissing(round_options.extra_dynamics,
-                    DynamicsExcess(model, result.solver.x,
-                                   TimeGrid(p.duration, p.discretization.dt_dynamics),
-                                   p.verify.lin_residual_rms, p.verify.ang_residual_rms,
-                                   &round_options.extra_dynamics));
     if (extra_rows() == rows_before)
       break;  // nothing new to add: the same problem again would end the same way
     rounds.push_back(std::make_unique<SrbdPhaseFormulation>(p, *terrain, schedule, round_options));

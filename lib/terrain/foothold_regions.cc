@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "terrain/height_grid.h"
+
 namespace towr {
 namespace {
 
@@ -32,19 +34,13 @@ FootholdRegions::FootholdRegions(const Terrain& terrain, Eigen::Vector2d lo, Eig
     : origin_(lo), res_(resolution) {
   nx_ = std::max(2, static_cast<int>(std::ceil((hi.x() - lo.x()) / res_)) + 1);
   ny_ = std::max(2, static_cast<int>(std::ceil((hi.y() - lo.y()) / res_)) + 1);
-  h_.resize(static_cast<size_t>(nx_) * ny_);
-  for (int j = 0; j < ny_; ++j)
-    for (int i = 0; i < nx_; ++i)
-      h_[static_cast<size_t>(j) * nx_ + i] = terrain.Height(lo.x() + i * res_, lo.y() + j * res_);
+  h_ = SampleHeights(terrain, lo, res_, nx_, ny_);
   const std::vector<double>& h = h_;
   const double jump = edge_slope * res_;
   std::vector<char> edge(h.size(), 0);
-  for (int j = 0; j < ny_; ++j)
-    for (int i = 0; i < nx_; ++i) {
-      const size_t c = static_cast<size_t>(j) * nx_ + i;
-      if (i + 1 < nx_ && std::abs(h[c + 1] - h[c]) > jump) edge[c] = edge[c + 1] = 1;
-      if (j + 1 < ny_ && std::abs(h[c + nx_] - h[c]) > jump) edge[c] = edge[c + nx_] = 1;
-    }
+  ForEachNeighbourPair(nx_, ny_, [&](size_t a, size_t b) {
+    if (std::abs(h[b] - h[a]) > jump) edge[a] = edge[b] = 1;
+  });
   has_edges_ = std::find(edge.begin(), edge.end(), 1) != edge.end();
   const std::vector<int> edge_sum = PrefixSums(edge, nx_, ny_);
   const int k = static_cast<int>(std::ceil(margin / res_ - 1e-9));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "terrain/bicubic_bspline.h"
+#include "terrain/height_grid.h"
 
 namespace towr {
 namespace {
@@ -60,12 +61,7 @@ std::vector<double> EnvelopeTerrain::Sample(Eigen::Vector2d lo, Eigen::Vector2d 
   origin_ = lo - margin * res_ * Eigen::Vector2d::Ones();
   nx_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / res_)) + 2 * margin + 1;
   ny_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / res_)) + 2 * margin + 1;
-  std::vector<double> h(static_cast<size_t>(nx_) * ny_);
-  for (int j = 0; j < ny_; ++j)
-    for (int i = 0; i < nx_; ++i)
-      h[static_cast<size_t>(j) * nx_ + i] =
-          base_.Height(origin_.x() + i * res_, origin_.y() + j * res_);
-  return h;
+  return SampleHeights(base_, origin_, res_, nx_, ny_);
 }
 
 EnvelopeTerrain::EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen::Vector2d hi,
@@ -85,16 +81,10 @@ EnvelopeTerrain::EnvelopeTerrain(const Terrain& base, Eigen::Vector2d lo, Eigen:
   // The tolerance keeps a face of exactly the limit's slope as it is.
   const double jump = step * (1 + 1e-9);
   c_ = h;
-  auto raise = [&](size_t a, size_t b) {
+  ForEachNeighbourPair(nx_, ny_, [&](size_t a, size_t b) {
     if (h[a] - h[b] > jump) c_[b] = std::max(c_[b], h[a]);
     if (h[b] - h[a] > jump) c_[a] = std::max(c_[a], h[b]);
-  };
-  for (int j = 0; j < ny_; ++j)
-    for (int i = 0; i < nx_; ++i) {
-      const size_t k = static_cast<size_t>(j) * nx_ + i;
-      if (i + 1 < nx_) raise(k, k + 1);
-      if (j + 1 < ny_) raise(k, k + static_cast<size_t>(nx_));
-    }
+  });
   LimitSlope(c_, nx_, ny_, step);
 }
 

@@ -930,7 +930,7 @@ std::vector<PiecePoint> ClearanceExcess(const SrbdModel& m, const Eigen::VectorX
 
 std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
                                    const std::vector<double>& times, double lin_limit,
-                                   double ang_limit, const std::vector<double>* taken) {
+                                   double ang_limit, const std::vector<double>& taken) {
   constexpr int kInner = 5;
   std::vector<double> probe;
   for (size_t k = 0; k + 1 < times.size(); ++k)
@@ -944,7 +944,7 @@ std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
   const Mat3 inv_inertia = m.robot.inertia_B.inverse();
   PhaseSpline::Eval ang_eval = m.base_ang.MakeEval();
   auto is_taken = [&](double t) {
-    for (double u : *taken)
+    for (double u : taken)
       if (std::abs(u - t) <= 1e-9) return true;
     return false;
   };
@@ -962,14 +962,15 @@ std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
       lin += lin_j / kInner;
       ang += ang_j / kInner;
       const double rel = std::max(std::sqrt(lin_j) / lin_limit, std::sqrt(ang_j) / ang_limit);
-      if (taken && rel > worst && !is_taken(probe[k * kInner + j])) {
+      if (rel > worst && !is_taken(probe[k * kInner + j])) {
         worst = rel;
         worst_j = j;
       }
     }
     if (std::sqrt(lin) <= lin_limit && std::sqrt(ang) <= ang_limit) continue;
-    if (!taken)
-      cuts.push_back(0.5 * (times[k] + times[k + 1]));
+    const double mid = 0.5 * (times[k] + times[k + 1]);
+    if (!is_taken(mid))
+      cuts.push_back(mid);
     else if (worst_j >= 0)
       cuts.push_back(probe[k * kInner + worst_j]);
   }

@@ -48,17 +48,13 @@ std::vector<std::pair<double, int>> RangeOfMotionExcess(const SrbdModel& m,
 
 /// Where the plan x violates the dynamics most between the rows: for every interval
 /// [t_k, t_k+1] of `times`, the RMS of the residual at 5 inner points, linear [m/s^2] and
-/// angular (torque residual through the body inertia, [rad/s^2]); returns the mid-point of
-/// each interval whose RMS exceeds `lin_limit` or `ang_limit`.
-///
-/// With `taken` (times that already have a banded row), it returns instead, for each such
-/// interval, the inner point with the largest residual (relative to the limits) that is not
-/// within 1e-9 s of a taken time, if there is one: where to refine an interval whose
-/// mid-point row did not bring its residual down.
+/// angular (torque residual through the body inertia, [rad/s^2]); returns, for each interval
+/// whose RMS exceeds `lin_limit` or `ang_limit`, where to add a banded row: its mid-point, or
+/// if that already has one (a time of `taken` within 1e-9 s) the inner point with the
+/// largest residual (relative to the limits) that has none, if any is left.
 std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
                                    const std::vector<double>& times, double lin_limit,
-                                   double ang_limit,
-                                   const std::vector<double>* taken = nullptr);
+                                   double ang_limit, const std::vector<double>& taken = {});
 
 /// Foot height on the terrain in stance (5.7): p_z - h(p_x, p_y) = 0 for every stance node,
 /// and >= 0 for every swing node [m].

@@ -193,18 +193,23 @@ SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain
       terrain_(terrain),
       options_(options),
       model_(std::make_unique<SrbdModel>(problem, terrain, schedule)) {
-  if (options_.swing_envelope) {
-    // 1 cm grid (coarser for very large tasks), smoothing one cell; the dilation at least
-    // smoothing + 2 cells, the least with which the envelope is >= the terrain.
-    const TaskBox box = TaskBoxOf(problem);
-    const double dilation = std::max(options_.swing_envelope_dilation, 3 * box.resolution);
-    envelope_ = options_.swing_envelope_slope > 0
-                    ? std::make_unique<EnvelopeTerrain>(EnvelopeTerrain::SlopeLimited(
-                          terrain, box.lo, box.hi, box.resolution, options_.swing_envelope_slope))
-                    : std::make_unique<EnvelopeTerrain>(terrain, box.lo, box.hi, box.resolution,
-                                                        dilation, box.resolution);
-    model_->swing_terrain = envelope_.get();
+  // 1 cm grid (coarser for very large tasks). The dilated kind: smoothing one cell, the
+  // dilation at least smoothing + 2 cells, the least with which it is >= the terrain.
+  const TaskBox box = TaskBoxOf(problem);
+  switch (options_.swing_envelope) {
+    case SwingEnvelope::kNone: break;
+    case SwingEnvelope::kDilated: {
+      const double dilation = std::max(options_.swing_envelope_dilation, 3 * box.resolution);
+      envelope_ = std::make_unique<EnvelopeTerrain>(terrain, box.lo, box.hi, box.resolution,
+                                                    dilation, box.resolution);
+      break;
+    }
+    case SwingEnvelope::kSlopeLimited:
+      envelope_ = std::make_unique<EnvelopeTerrain>(EnvelopeTerrain::SlopeLimited(
+          terrain, box.lo, box.hi, box.resolution, options_.swing_envelope_slope));
+      break;
   }
+  if (envelope_) model_->swing_terrain = envelope_.get();
   AddVariables();
   AddConstraints();
   nlp_.Finalize();

@@ -44,6 +44,14 @@ std::vector<VariableBound> EvenGroundBounds(const SrbdModel& model, const Eigen:
 /// sampled trajectory.
 class SrbdPhaseFormulation {
  public:
+  /// What swinging feet are kept above (Options::swing_envelope): the terrain itself, or one
+  /// of the two smooth upper envelopes of it (EnvelopeTerrain), on which steps and edges are
+  /// ramps with informative gradients.
+  enum class SwingEnvelope {
+    kNone,          ///< the terrain itself
+    kDilated,       ///< max-filtered by swing_envelope_dilation, averaged over one cell
+    kSlopeLimited,  ///< EnvelopeTerrain::SlopeLimited with swing_envelope_slope
+  };
   /// Which constraint sets to build. The planner's stages choose among them
   /// (lib/planner/planner.cc; the docs explain the measurements behind each choice); the
   /// Jacobian tests switch everything on.
@@ -54,17 +62,15 @@ class SrbdPhaseFormulation {
     /// swing velocity). Off by default: it slows convergence and forbids swings that go up
     /// before they go forward, which edges need.
     bool swing_shape = false;
-    /// Swinging feet stay above a smooth upper envelope of the terrain (EnvelopeTerrain)
-    /// instead of the terrain itself: steps and edges become smooth ramps with informative
-    /// gradients. Stance feet always stand on the terrain itself.
-    bool swing_envelope = false;
-    /// [m] how far before an edge the envelope's ramp starts (at least 3 grid cells, the
-    /// least with which the envelope lies above the terrain).
+    /// What the swing rows (inner swing nodes, swing_clearance) keep the feet above. Stance
+    /// feet always stand on the terrain itself.
+    SwingEnvelope swing_envelope = SwingEnvelope::kNone;
+    /// [m] kDilated: how far before an edge the envelope's ramp starts (at least 3 grid
+    /// cells, the least with which the envelope lies above the terrain).
     double swing_envelope_dilation = 0;
-    /// If > 0, the envelope is instead the slope-limited one (EnvelopeTerrain::SlopeLimited):
-    /// the terrain itself wherever it is no steeper than this, a ramp of this slope in front
-    /// of steeper faces and steps; the dilation is then unused.
-    double swing_envelope_slope = 0;
+    /// [-] kSlopeLimited: the largest slope of the envelope; it is the terrain itself
+    /// wherever that is no steeper, a ramp of this slope in front of steeper faces and steps.
+    double swing_envelope_slope = 5.0;
     /// Lift-off and touch-down accelerations point out of the terrain (swing_ends). Off in
     /// the planner for now: it lets anymal_block converge (199 iterations, 6 cm penetration
     /// left) but pushes anymal_slope's angular residual over the limit (3.68 rad/s^2).
