@@ -1,5 +1,6 @@
 // Jacobians of every srbd_phase constraint x robot x terrain against central differences,
 // including the phase-duration columns, and the fixed sparsity pattern.
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -143,6 +144,78 @@ TEST(SrbdJacobianSlopeLimitedEnvelope, MatchesFiniteDifferences) {
                     << m.variable << " col " << m.col << ": analytic " << m.analytic
                     << " numeric " << m.numeric << " error " << m.error;
   }
+}
+
+/// The planner's stage 2 and check rounds are built on the stage-1 plan's timing
+/// (`Schedule(x)`): the same variables, each switch time's window centred on its value at x,
+/// so x is a point of the new NLP that describes the same motion, and the new pattern holds
+/// the Jacobian there.
+TEST(SrbdReschedule, MovedTimingIsTheCentreOfTheNewWindow) {
+  const Problem problem = testing::TestProblem("hyq", TerrainType::kBlock, 1.6, 1.2, "walk", 2,
+                                               true);
+  const auto terrain = MakeTerrain(problem.terrain);
+  SrbdPhaseFormulation a(problem, *terrain, problem.gait.phases, AllConstraints());
+  Eigen::VectorXd x = RandomPoint(a.nlp(), 8), lo_a, hi_a;
+  a.nlp().VariableBounds(lo_a, hi_a);
+  // Every switch time moves 0.12 s later, or half way to its upper bound if that is nearer
+  // (a time on its bound can sit on an instant of the rows, where the spline is C1 only).
+  constexpr double kShift = 0.12;
+  std::vector<int> timing;
+  for (const VariableSet& v : a.nlp().variables())
+    if (v.name.rfind("switch_times_", 0) == 0)
+      for (int k = 0; k < v.size(); ++k) timing.push_back(v.offset + k);
+  ASSERT_FALSE(timing.empty());
+  for (int i : timing) x[i] += std::min(kShift, 0.5 * (hi_a[i] - x[i]));
+
+  SrbdPhaseFormulation b(problem, *terrain, a.Schedule(x), AllConstraints());
+  ASSERT_EQ(b.nlp().n_variables(), a.nlp().n_variables());
+  Eigen::VectorXd lo_b, hi_b;
+  b.nlp().VariableBounds(lo_b, hi_b);
+  const double window = problem.gait.switch_time_window;
+  int moved = 0;
+  for (int i : timing) {
+    EXPECT_LE(lo_b[i], x[i] + 1e-12);
+    EXPECT_GE(hi_b[i], x[i] - 1e-12);
+    EXPECT_GE(lo_b[i], x[i] - window - 1e-12);
+    EXPECT_LE(hi_b[i], x[i] + window + 1e-12);
+    if (hi_b[i] > hi_a[i] + 0.5 * kShift) ++moved;  // the window moved with the time
+  }
+  EXPECT_GT(moved, 0);
+  // The other variables keep their bounds.
+  for (int i = 0; i < x.size(); ++i) {
+    if (std::find(timing.begin(), timing.end(), i) != timing.end()) continue;
+    EXPECT_EQ(lo_b[i], lo_a[i]) << i;
+    EXPECT_EQ(hi_b[i], hi_a[i]) << i;
+  }
+  // The same point is the same motion.
+  const Trajectory ta = a.Sample(x, 0.01), tb = b.Sample(x, 0.01);
+  ASSERT_EQ(ta.samples.size(), tb.samples.size());
+  for (size_t k = 0; k < ta.samples.size(); ++k) {
+    EXPECT_LT((ta.samples[k].base_pos - tb.samples[k].base_pos).norm(), 1e-12) << k;
+    for (size_t f = 0; f < ta.samples[k].feet.size(); ++f) {
+      EXPECT_LT((ta.samples[k].feet[f].pos - tb.samples[k].feet[f].pos).norm(), 1e-12);
+      EXPECT_LT((ta.samples[k].feet[f].force - tb.samples[k].feet[f].force).norm(), 1e-9);
+      EXPECT_EQ(ta.samples[k].feet[f].contact, tb.samples[k].feet[f].contact);
+    }
+  }
+  // The new pattern is the one at x, and the Jacobian there matches finite differences.
+  JacobianWriter w(JacobianWriter::Mode::kStructure);
+  for (size_t i = 0; i < b.nlp().constraints().size(); ++i) {
+    w.set_row_offset(b.nlp().constraint_offset(static_cast<int>(i)));
+    b.nlp().constraints()[i]->Jacobian(x, w);
+  }
+  EXPECT_EQ(w.rows(), b.nlp().pattern_rows());
+  EXPECT_EQ(w.cols(), b.nlp().pattern_cols());
+  // Near x, not at it: b's swing samples sit on the knots of x's swings, where the spline is
+  // only C1 and central differences straddle a jump of the second derivative.
+  Eigen::VectorXd near = x;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+  for (int i = 0; i < near.size(); ++i)
+    if (lo_b[i] < hi_b[i]) near[i] = std::clamp(near[i] + u(rng), lo_b[i], hi_b[i]);
+  for (const auto& m : CheckJacobian(b.nlp(), near, 1e-6))
+    ADD_FAILURE() << m.constraint << " row " << m.row << " / " << m.variable << " col " << m.col
+                  << ": analytic " << m.analytic << " numeric " << m.numeric;
 }
 
 /// The checker itself must catch a wrong Jacobian.

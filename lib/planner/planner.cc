@@ -289,7 +289,16 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   full_options.swing_envelope =
       full_options.swing_clearance ? SwingEnvelope::kSlopeLimited : SwingEnvelope::kNone;
   full_options.swing_envelope_slope = kSwingEnvelopeSlope;
-  SrbdPhaseFormulation full(p, *terrain, schedule, full_options);
+  // With the step timing optimized, stage 2 and the check rounds take the converged stage-1
+  // plan's timing as their initial schedule: each switch time may move within
+  // switch_time_window of where stage 1 put it (not of the gait's initial time, whose window
+  // stage 1 may have used up on one side), and the swing range-of-motion samples sit in the
+  // swings of the plan they start from. The variables are the same (only their bounds and
+  // the pattern move), so the stage-1 plan is a point of the new problem. Measured in
+  // session 10 (docs/formulation-srbd-phase.md, "Staged solve").
+  const ContactSchedule later_schedule =
+      p.gait.optimize_timing && first.converged ? relaxed.Schedule(first.x) : schedule;
+  SrbdPhaseFormulation full(p, *terrain, later_schedule, full_options);
   // Whether the stage-1 plan already solves the full problem, judged on its rows and its
   // own bounds (the even-ground bounds below are a choice of the planner for the later
   // stages, not part of what a solution is).
@@ -372,7 +381,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     }
     if (extra_rows() == rows_before)
       break;  // nothing new to add: the same problem again would end the same way
-    rounds.push_back(std::make_unique<SrbdPhaseFormulation>(p, *terrain, schedule, round_options));
+    rounds.push_back(
+        std::make_unique<SrbdPhaseFormulation>(p, *terrain, later_schedule, round_options));
     SrbdPhaseFormulation& next = *rounds.back();
     ApplyBounds(next.nlp(), even_ground);
     next.nlp().SetInitialGuess(result.solver.x);
