@@ -70,6 +70,76 @@ TEST(Nlp, DuplicateJacobianEntriesAreSummedBySolver) {
   EXPECT_NEAR(split.x[0], merged.x[0], 1e-9);
 }
 
+/// x0 + x1 = 1 and 0.5 <= x0^2 + x1^2 <= 4 (one row each).
+class DiskLineConstraint : public ConstraintSet {
+ public:
+  DiskLineConstraint() : ConstraintSet("disk_line", 2) {}
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    lo[0] = hi[0] = 1.0;
+    lo[1] = 0.5;
+    hi[1] = 4.0;
+  }
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    g[0] = x[0] + x[1];
+    g[1] = x[0] * x[0] + x[1] * x[1];
+  }
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    jac.Add(0, 0, 1.0);
+    jac.Add(0, 1, 1.0);
+    jac.Add(1, 0, 2 * x[0]);
+    jac.Add(1, 1, 2 * x[1]);
+  }
+};
+
+class SquareCost : public CostTerm {
+ public:
+  SquareCost() : CostTerm("square") {}
+  double Value(const Eigen::VectorXd& x) const override { return x.squaredNorm(); }
+  void AddGradient(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad) const override {
+    grad += 2 * x;
+  }
+};
+
+SolverResult SolveDiskLine(int feasible_iterations, bool with_cost, Nlp& nlp) {
+  VariableSet v;
+  v.name = "v";
+  v.initial = Eigen::Vector2d(3, 2);  // outside the disk, off the line
+  v.lower = Eigen::Vector2d(-10, -10);
+  v.upper = Eigen::Vector2d(10, 10);
+  nlp.AddVariables(v);
+  nlp.AddConstraint(std::make_unique<DiskLineConstraint>());
+  if (with_cost) nlp.AddCost(std::make_unique<SquareCost>());
+  nlp.Finalize();
+  SolverOptions opt;
+  opt.max_iter = 100;
+  opt.feasible_iterations = feasible_iterations;
+  return SolveNlp(nlp, opt, nullptr);
+}
+
+// A feasibility problem (no costs) with feasible_iterations = 1 ends at its first feasible
+// iterate, before Ipopt's own convergence; with a cost the option changes nothing.
+TEST(Nlp, FeasibilityProblemEndsAfterFeasibleIterations) {
+  Nlp plain_nlp, stop_nlp;
+  const SolverResult plain = SolveDiskLine(0, false, plain_nlp);
+  const SolverResult stop = SolveDiskLine(1, false, stop_nlp);
+  EXPECT_EQ(plain.status, "Solve_Succeeded");
+  EXPECT_EQ(stop.status, "Solved_To_Acceptable_Level");
+  EXPECT_TRUE(stop.converged);
+  EXPECT_LE(stop.max_violation, 1e-4);
+  EXPECT_LT(stop.iterations, plain.iterations);
+  EXPECT_NEAR(stop.x[0] + stop.x[1], 1.0, 1e-4);
+  EXPECT_LE(stop.x.squaredNorm(), 4.0 + 1e-4);
+  EXPECT_GE(stop.x.squaredNorm(), 0.5 - 1e-4);
+
+  Nlp cost_nlp, cost_stop_nlp;
+  const SolverResult cost = SolveDiskLine(0, true, cost_nlp);
+  const SolverResult cost_stop = SolveDiskLine(1, true, cost_stop_nlp);
+  EXPECT_EQ(cost_stop.status, "Solve_Succeeded");
+  EXPECT_EQ(cost_stop.iterations, cost.iterations);
+  EXPECT_NEAR((cost_stop.x - cost.x).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(cost.x.squaredNorm(), 0.5, 1e-3);  // the point of the line nearest the origin
+}
+
 TEST(Nlp, OptionsComeFromTheProblemNotFromAStrayIpoptOpt) {
   // Ipopt reads ./ipopt.opt unless told otherwise; a file there must not change the solve.
   namespace fs = std::filesystem;

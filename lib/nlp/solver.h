@@ -17,6 +17,14 @@ struct SolverOptions {
   std::string hessian = "limited-memory";
   std::string linear_solver = "mumps";
   int print_level = 0;          ///< Ipopt's own console output (0 = none)
+  /// An NLP without cost terms is a feasibility problem: every point that satisfies its
+  /// constraints and bounds is optimal (the KKT conditions hold with zero multipliers), but
+  /// Ipopt goes on until its multipliers meet `tol` too, which at some feasible points it
+  /// never does. If > 0, such a solve also ends, as Solved_To_Acceptable_Level (Ipopt's
+  /// "acceptable" termination), after this many consecutive iterates whose constraint
+  /// violation is at most constr_viol_tol, whatever their multipliers. Ignored for an NLP
+  /// with costs.
+  int feasible_iterations = 0;
 };
 
 /// One line of progress, reported after every solver iteration.

@@ -220,6 +220,16 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   o.SetNumericValue("tol", options.tol);
   o.SetNumericValue("constr_viol_tol", options.constr_viol_tol);
   o.SetStringValue("jacobian_approximation", "exact");
+  if (options.feasible_iterations > 0 && nlp.costs().empty()) {
+    // Acceptable = feasible: the same constraint tolerance, no demand on the multipliers,
+    // the complementarity or the objective (SolverOptions::feasible_iterations).
+    o.SetIntegerValue("acceptable_iter", options.feasible_iterations);
+    o.SetNumericValue("acceptable_constr_viol_tol", options.constr_viol_tol);
+    o.SetNumericValue("acceptable_tol", 1e20);
+    o.SetNumericValue("acceptable_dual_inf_tol", 1e20);
+    o.SetNumericValue("acceptable_compl_inf_tol", 1e20);
+    o.SetNumericValue("acceptable_obj_change_tol", 1e20);
+  }
   // The options are the problem's only: Ipopt's default of reading ./ipopt.opt would let a
   // stray file in the working directory change the plan, and problem.yaml would not reproduce
   // it. TOWR_IPOPT_OPTION_FILE names an options file for experiments (docs/yaml-reference.md).

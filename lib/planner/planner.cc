@@ -38,6 +38,11 @@ constexpr double kRoundEnvelopeDilation = 0.03;
 // (a slope, a hill, the chimney walls of slope 3) is the envelope itself, a steeper one or a
 // step gets a ramp of this slope in front of it (EnvelopeTerrain::SlopeLimited).
 constexpr double kSwingEnvelopeSlope = 5.0;
+// Consecutive feasible iterates after which a solve of a feasibility problem (srbd_phase)
+// ends (SolverOptionsFor): Ipopt's default acceptable_iter. Measured in session 10:
+// anymal_block under OpenBLAS' Nehalem kernel was feasible from stage 2's 27th iteration on
+// and ran 460 more into the CPU limit without.
+constexpr int kFeasibleIterations = 15;
 
 /// Sets the bounds of each listed variable (the variables of all srbd_phase NLPs of one task
 /// are the same, whatever their constraint options).
@@ -131,6 +136,11 @@ SolverOptions SolverOptionsFor(const Problem& p) {
   opt.hessian = p.solver.hessian;
   opt.linear_solver = p.solver.linear_solver;
   opt.print_level = p.solver.print_level;
+  // srbd_phase has no objective: a plan that meets every row and bound is a solution. A
+  // solve that has been feasible for this many iterations in a row ends there even if
+  // Ipopt's multipliers have not settled (SolverOptions::feasible_iterations; 15 is Ipopt's
+  // own acceptable_iter). Ignored for the zmp formulations, which have costs.
+  opt.feasible_iterations = kFeasibleIterations;
   return opt;
 }
 
