@@ -50,6 +50,18 @@ SrbdPhaseFormulation::Options AllConstraints() {
   return o;
 }
 
+/// The constraints write the NLP's fixed pattern at x (the pattern is computed once, at the
+/// initial guess, and must hold at every iterate).
+void ExpectPatternAt(const Nlp& nlp, const Eigen::VectorXd& x) {
+  JacobianWriter w(JacobianWriter::Mode::kStructure);
+  for (size_t i = 0; i < nlp.constraints().size(); ++i) {
+    w.set_row_offset(nlp.constraint_offset(static_cast<int>(i)));
+    nlp.constraints()[i]->Jacobian(x, w);
+  }
+  EXPECT_EQ(w.rows(), nlp.pattern_rows());
+  EXPECT_EQ(w.cols(), nlp.pattern_cols());
+}
+
 class SrbdJacobianTest : public ::testing::TestWithParam<Case> {};
 
 /// A 1.6 s task of the case's robot walking (hopping) 1.2 m, two steps per foot.
@@ -92,14 +104,7 @@ TEST_P(SrbdJacobianTest, PatternIdenticalAtTwoPoints) {
   TaskSetup setup(GetParam());
   SrbdPhaseFormulation& f = *setup.formulation;
   for (unsigned seed : {3u, 4u}) {
-    const Eigen::VectorXd x = RandomPoint(f.nlp(), seed);
-    JacobianWriter w(JacobianWriter::Mode::kStructure);
-    for (size_t i = 0; i < f.nlp().constraints().size(); ++i) {
-      w.set_row_offset(f.nlp().constraint_offset(static_cast<int>(i)));
-      f.nlp().constraints()[i]->Jacobian(x, w);
-    }
-    EXPECT_EQ(w.rows(), f.nlp().pattern_rows());
-    EXPECT_EQ(w.cols(), f.nlp().pattern_cols());
+    ExpectPatternAt(f.nlp(), RandomPoint(f.nlp(), seed));
   }
 }
 
@@ -199,13 +204,7 @@ TEST(SrbdReschedule, MovedTimingIsTheCentreOfTheNewWindow) {
     }
   }
   // The new pattern is the one at x, and the Jacobian there matches finite differences.
-  JacobianWriter w(JacobianWriter::Mode::kStructure);
-  for (size_t i = 0; i < b.nlp().constraints().size(); ++i) {
-    w.set_row_offset(b.nlp().constraint_offset(static_cast<int>(i)));
-    b.nlp().constraints()[i]->Jacobian(x, w);
-  }
-  EXPECT_EQ(w.rows(), b.nlp().pattern_rows());
-  EXPECT_EQ(w.cols(), b.nlp().pattern_cols());
+  ExpectPatternAt(b.nlp(), x);
   // Near x, not at it: b's swing samples sit on the knots of x's swings, where the spline is
   // only C1 and central differences straddle a jump of the second derivative.
   Eigen::VectorXd near = x;

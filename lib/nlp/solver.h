@@ -22,8 +22,9 @@ struct SolverOptions {
   /// Ipopt goes on until its multipliers meet `tol` too, which at some feasible points it
   /// never does. If > 0, such a solve also ends, as Solved_To_Acceptable_Level (Ipopt's
   /// "acceptable" termination), after this many consecutive iterates whose constraint
-  /// violation is at most constr_viol_tol, whatever their multipliers. Ignored for an NLP
-  /// with costs.
+  /// violation (unscaled) is at most constr_viol_tol, whatever their multipliers; and, as
+  /// Ipopt does with acceptable points, at the last such iterate when its line search would
+  /// have to enter the restoration phase or that phase fails. Ignored for an NLP with costs.
   int feasible_iterations = 0;
 };
 

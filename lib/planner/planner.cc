@@ -139,7 +139,8 @@ SolverOptions SolverOptionsFor(const Problem& p) {
   // srbd_phase has no objective: a plan that meets every row and bound is a solution. A
   // solve that has been feasible for this many iterations in a row ends there even if
   // Ipopt's multipliers have not settled (SolverOptions::feasible_iterations; 15 is Ipopt's
-  // own acceptable_iter). Ignored for the zmp formulations, which have costs.
+  // own acceptable_iter). Only NLPs without costs use it: srbd_phase, and zmp_vertex with
+  // robustness_weight 0.
   opt.feasible_iterations = kFeasibleIterations;
   return opt;
 }
@@ -340,7 +341,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   }
   // Check rounds: a converged plan that fails the independent check because a foot leaves
   // its box between the rows (with optimized timing a swing can move away from the swing
-  // samples, which sit at the initial schedule) or because the dynamics residual between the
+  // samples, which sit at the stage-1 plan's schedule) or because the dynamics residual between the
   // rows is too large, or because a swing cuts into the terrain between the clearance samples,
   // is solved again from itself, with range-of-motion rows where it left a box, banded
   // dynamics rows in the intervals of the dynamics grid whose residual is too large and

@@ -46,7 +46,9 @@ struct GaitConfig {
   bool optimize_timing = false;             ///< phase durations become decision variables
   Eigen::Vector2d phase_duration_bounds = Eigen::Vector2d(0.1, 2.0);  ///< [s]
   /// [s] with optimize_timing, each phase switch stays within this distance of its time in
-  /// the initial schedule (keeps the Jacobian sparse: a time can only fall in nearby phases).
+  /// the schedule the solve starts from: the gait's in stages 0 and 1, the stage-1 plan's in
+  /// stage 2 and the check rounds (keeps the Jacobian sparse: a time can only fall in nearby
+  /// phases).
   double switch_time_window = 0.5;
   ContactSchedule phases;                   ///< explicit schedule (pattern == "explicit")
 };

@@ -30,8 +30,9 @@ std::unique_ptr<ConstraintSet> MakeBaseAccelerationContinuity(const SrbdModel& m
 std::unique_ptr<ConstraintSet> MakeRangeOfMotionConstraint(const SrbdModel& m,
                                                            const std::vector<double>& times);
 /// Range of motion of each swinging foot at `samples` evenly spaced times inside every swing
-/// piece and at the inner swing nodes, at the times of the initial schedule (exact with fixed
-/// timing; with optimized timing the samples stay where the swings were planned first). The
+/// piece and at the inner swing nodes, at the times of the model's schedule (exact with fixed
+/// timing; with optimized timing the samples stay where the swings were when the NLP was
+/// built: the gait's schedule, or for stage 2 and the check rounds the stage-1 plan's). The
 /// uniform grid alone lets a swing loop far out of its box between two instants.
 /// `extra` adds instants (t [s], foot) for one foot each, e.g. where a solved plan left its
 /// box between the samples (RangeOfMotionExcess).
