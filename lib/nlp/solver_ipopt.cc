@@ -16,6 +16,7 @@
 #include <ctime>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "nlp/solver.h"
 
@@ -223,20 +224,23 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   if (options.feasible_iterations > 0 && nlp.costs().empty()) {
     // Acceptable = feasible: the same constraint tolerance, no demand on the multipliers or
     // the complementarity (SolverOptions::feasible_iterations; acceptable_obj_change_tol is
-    // off by default).
+    // off by default). Ipopt's restoration phase reads the same options unless "resto."-
+    // prefixed ones are set; its own acceptable test (which ends a restoration as a failure)
+    // keeps Ipopt's values, read back here before they change, so a restoration that would
+    // recover is not cut short.
+    const char* relaxed[] = {"acceptable_tol", "acceptable_dual_inf_tol",
+                             "acceptable_compl_inf_tol", "acceptable_constr_viol_tol"};
+    for (const char* name : relaxed) {
+      double value = 0;
+      o.GetNumericValue(name, value, "");
+      o.SetNumericValue(std::string("resto.") + name, value);
+      o.SetNumericValue(name, 1e20);
+    }
+    int iterations = 0;
+    o.GetIntegerValue("acceptable_iter", iterations, "");
+    o.SetIntegerValue("resto.acceptable_iter", iterations);
     o.SetIntegerValue("acceptable_iter", options.feasible_iterations);
     o.SetNumericValue("acceptable_constr_viol_tol", options.constr_viol_tol);
-    o.SetNumericValue("acceptable_tol", 1e20);
-    o.SetNumericValue("acceptable_dual_inf_tol", 1e20);
-    o.SetNumericValue("acceptable_compl_inf_tol", 1e20);
-    // Ipopt's restoration phase reads the same options unless "resto."-prefixed ones are
-    // set; its own acceptable test (which ends a restoration as a failure) keeps Ipopt's
-    // defaults, so a restoration that would recover is not cut short.
-    o.SetIntegerValue("resto.acceptable_iter", 15);
-    o.SetNumericValue("resto.acceptable_constr_viol_tol", 1e-2);
-    o.SetNumericValue("resto.acceptable_tol", 1e-6);
-    o.SetNumericValue("resto.acceptable_dual_inf_tol", 1e10);
-    o.SetNumericValue("resto.acceptable_compl_inf_tol", 1e-2);
   }
   // The options are the problem's only: Ipopt's default of reading ./ipopt.opt would let a
   // stray file in the working directory change the plan, and problem.yaml would not reproduce

@@ -38,8 +38,10 @@ constexpr double kRoundEnvelopeDilation = 0.03;
 // (a slope, a hill, the chimney walls of slope 3) is the envelope itself, a steeper one or a
 // step gets a ramp of this slope in front of it (EnvelopeTerrain::SlopeLimited).
 constexpr double kSwingEnvelopeSlope = 5.0;
-// Consecutive feasible iterates after which a solve of a feasibility problem (srbd_phase)
-// ends (SolverOptionsFor): Ipopt's default acceptable_iter. Measured in session 10:
+// Consecutive feasible iterates after which a solve of a feasibility problem (srbd_phase: no
+// objective, so a plan that meets every row and bound is a solution) ends even if Ipopt's
+// multipliers have not settled (SolverOptions::feasible_iterations; 15 is Ipopt's default
+// acceptable_iter). Measured in session 10:
 // anymal_block under OpenBLAS' Nehalem kernel was feasible from stage 2's 27th iteration on
 // and ran 460 more into the CPU limit without.
 constexpr int kFeasibleIterations = 15;
@@ -136,11 +138,7 @@ SolverOptions SolverOptionsFor(const Problem& p) {
   opt.hessian = p.solver.hessian;
   opt.linear_solver = p.solver.linear_solver;
   opt.print_level = p.solver.print_level;
-  // srbd_phase has no objective: a plan that meets every row and bound is a solution. A
-  // solve that has been feasible for this many iterations in a row ends there even if
-  // Ipopt's multipliers have not settled (SolverOptions::feasible_iterations; 15 is Ipopt's
-  // own acceptable_iter). Only NLPs without costs use it: srbd_phase, and zmp_vertex with
-  // robustness_weight 0.
+  // Used by the NLPs without costs: srbd_phase's, and zmp_vertex's with robustness_weight 0.
   opt.feasible_iterations = kFeasibleIterations;
   return opt;
 }
@@ -300,15 +298,14 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   full_options.swing_envelope =
       full_options.swing_clearance ? SwingEnvelope::kSlopeLimited : SwingEnvelope::kNone;
   full_options.swing_envelope_slope = kSwingEnvelopeSlope;
-  // With the step timing optimized, stage 2 and the check rounds take the converged stage-1
-  // plan's timing as their initial schedule: each switch time may move within
+  // Stage 2 and the check rounds take the converged stage-1 plan's timing as their initial
+  // schedule (with fixed timing it is the gait's): each switch time may move within
   // switch_time_window of where stage 1 put it (not of the gait's initial time, whose window
   // stage 1 may have used up on one side), and the swing range-of-motion samples sit in the
   // swings of the plan they start from. The variables are the same (only their bounds and
   // the pattern move), so the stage-1 plan is a point of the new problem. Measured in
   // session 10 (docs/formulation-srbd-phase.md, "Staged solve").
-  const ContactSchedule later_schedule =
-      p.gait.optimize_timing && first.converged ? relaxed.Schedule(first.x) : schedule;
+  const ContactSchedule later_schedule = first.converged ? relaxed.Schedule(first.x) : schedule;
   SrbdPhaseFormulation full(p, *terrain, later_schedule, full_options);
   // Whether the stage-1 plan already solves the full problem, judged on its rows and its
   // own bounds (the even-ground bounds below are a choice of the planner for the later
@@ -341,8 +338,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   }
   // Check rounds: a converged plan that fails the independent check because a foot leaves
   // its box between the rows (with optimized timing a swing can move away from the swing
-  // samples, which sit at the stage-1 plan's schedule) or because the dynamics residual between the
-  // rows is too large, or because a swing cuts into the terrain between the clearance samples,
+  // samples, which sit at the stage-1 plan's schedule) or because the dynamics residual
+  // between the rows is too large, or because a swing cuts into the terrain between the clearance samples,
   // is solved again from itself, with range-of-motion rows where it left a box, banded
   // dynamics rows in the intervals of the dynamics grid whose residual is too large and
   // clearance rows where a swing is below the terrain; from the first round with clearance
