@@ -61,6 +61,14 @@ add_test(NAME e2e_reproducible_hyq_walk_flat
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.cmake)
 set_tests_properties(e2e_reproducible_hyq_walk_flat PROPERTIES TIMEOUT 300)
 
+# biped_chimney_lr's stage 0 from the walk does not converge; it is planned from the run.
+add_test(NAME e2e_reproducible_biped_chimney_lr
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/biped_chimney_lr.yaml -DFALLBACK=run
+                 -DOUT=${CMAKE_BINARY_DIR}/e2e/reproducible_biped_chimney_lr
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_fallback.cmake)
+set_tests_properties(e2e_reproducible_biped_chimney_lr PROPERTIES TIMEOUT 600)
+
 # Batch and golden files (docs/batch-and-golden.md). The goldens are made and compared with
 # one OpenBLAS kernel pinned, so that they do not depend on the CPU's own kernel choice.
 set(GOLDEN_PROBLEMS hopper_flat biped_walk_flat hyq_walk_flat hyq_trot_flat anymal_flat anymal_slope)

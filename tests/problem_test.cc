@@ -178,6 +178,29 @@ TEST(ProblemDefaults, MonopedDefaultsToHop) {
   EXPECT_EQ(Load("robot: monoped\n").gait.pattern, "hop");
 }
 
+TEST(ProblemDefaults, FallbackPatternMovesFeetTogetherOrHasFlight) {
+  // "auto": a pattern the walk cannot turn into, resolved at load time.
+  EXPECT_EQ(Load("robot: anymal\n").gait.fallback_pattern, "bound");
+  EXPECT_EQ(Load("robot: hyq\ngait: {pattern: trot}\n").gait.fallback_pattern, "bound");
+  EXPECT_EQ(Load("robot: anymal\ngait: {pattern: bound}\n").gait.fallback_pattern, "walk");
+  EXPECT_EQ(Load("robot: biped\n").gait.fallback_pattern, "run");
+  EXPECT_EQ(Load("robot: biped\ngait: {pattern: run}\n").gait.fallback_pattern, "walk");
+  EXPECT_EQ(Load("robot: monoped\n").gait.fallback_pattern, "none");
+  EXPECT_EQ(Load("robot: anymal\ngait: {fallback_pattern: AUTO}\n").gait.fallback_pattern,
+            "bound");
+  // Named, or switched off.
+  EXPECT_EQ(Load("robot: anymal\ngait: {fallback_pattern: Pace}\n").gait.fallback_pattern,
+            "pace");
+  EXPECT_EQ(Load("robot: biped\ngait: {fallback_pattern: none}\n").gait.fallback_pattern,
+            "none");
+  // Explicit phases: none unless one is named.
+  const std::string phases =
+      "robot: biped\nduration: 2\ngait:\n  phases:\n    L: {durations: [1.0, 0.2, 0.8]}\n"
+      "    R: {durations: [2.0]}\n";
+  EXPECT_EQ(Load(phases).gait.fallback_pattern, "none");
+  EXPECT_EQ(Load(phases + "  fallback_pattern: run\n").gait.fallback_pattern, "run");
+}
+
 TEST(ProblemDefaults, EmptyMappingsMeanDefaults) {
   const Problem p = Load("initial:\ngoal:\ngait:\nsolver:\noutput: {render: }\n");
   EXPECT_EQ(p.gait.pattern, "walk");
@@ -519,6 +542,7 @@ void ExpectSameProblem(const Problem& a, const Problem& b) {
   EXPECT_EQ(a.initial.feet, b.initial.feet);
   EXPECT_EQ(a.goal.free, b.goal.free);
   EXPECT_EQ(a.gait.pattern, b.gait.pattern);
+  EXPECT_EQ(a.gait.fallback_pattern, b.gait.fallback_pattern);
   EXPECT_EQ(a.gait.steps_per_foot, b.gait.steps_per_foot);
   EXPECT_EQ(a.gait.optimize_timing, b.gait.optimize_timing);
   EXPECT_EQ(a.gait.phase_duration_bounds, b.gait.phase_duration_bounds);
@@ -711,6 +735,16 @@ INSTANTIATE_TEST_SUITE_P(
                 "swing_clearance.samples", "must be between 1 and 20, got 0"},
         BadCase{"switch_window_negative", "gait: {switch_time_window: -0.2}\n", {}, "bad.yaml", 1,
                 28, "gait.switch_time_window", "must be > 0, got -0.2"},
+        BadCase{"fallback_stand", "gait: {fallback_pattern: stand}\n", {}, "bad.yaml", 1, 26,
+                "gait.fallback_pattern",
+                "expected auto, none or a moving gait pattern for robot 'anymal' with 4 feet"},
+        BadCase{"fallback_other_robot", "robot: biped\ngait: {fallback_pattern: gallop}\n", {},
+                "bad.yaml", 2, 26, "gait.fallback_pattern", "got 'gallop'"},
+        BadCase{"fallback_itself", "gait: {pattern: bound, fallback_pattern: Bound}\n", {},
+                "bad.yaml", 1, 42, "gait.fallback_pattern",
+                "the fallback is the pattern itself ('Bound')"},
+        BadCase{"fallback_not_text", "gait: {fallback_pattern: [bound]}\n", {}, "bad.yaml", 1,
+                26, "gait.fallback_pattern", "expected a gait pattern name, auto or none"},
         BadCase{"odd_width", "output:\n  render: {width: 961}\n", {}, "bad.yaml", 2, 19,
                 "output.render.width", "must be a positive even number"},
         BadCase{"zero_tol", "solver: {tol: 0}\n", {}, "bad.yaml", 1, 15, "solver.tol",

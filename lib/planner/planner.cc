@@ -29,6 +29,11 @@ constexpr double kStage0Smoothing = 0.05;  // [m] half-width of stage 0's terrai
 constexpr int kStage0IterShare = 10;
 constexpr int kStage0MinIter = 50;
 constexpr int kStage0CpuShare = 2;
+// Stage 0 from gait.fallback_pattern gets a third of stage 0's iterations (100 of the default
+// 3000): every stage 0 measured that converged did so within 105 iterations (the bounds at
+// x = 1.8 of the issue-6 sweep's gap: 21 and 29), and the plans that pass after a failed
+// stage 0 need the rest of the budget (gap at (1.5, 0): 841 iterations, 41 s).
+constexpr int kStage0FallbackShare = 3;
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 // [m] Once a round adds clearance rows, the swings of that round and the later ones stay
 // above an upper envelope of the terrain that rises this far before every edge (Check rounds
@@ -128,6 +133,7 @@ void FillSummary(PlanResult& result, int n_variables, int n_constraints) {
     s.message = "did not converge (" + s.status + (why.empty() ? "" : ": " + why) +
                 "): no physically consistent plan was found; results are marked converged: false";
   }
+  if (!result.planner_note.empty()) s.message += "; " + result.planner_note;
 }
 
 SolverOptions SolverOptionsFor(const Problem& p) {
@@ -218,11 +224,14 @@ void CheckPlannable(const Problem& problem) { CheckedTerrain(problem); }
 /// stage-1 problem. A try with a small share of the budget: where the smoothed problem is
 /// not solved quickly (biped_chimney_lr: 1416 iterations), stage 1 starts from the usual
 /// guess. None on flat ground (nothing to smooth) or when max_iter is too small to share.
+/// A try from gait.fallback_pattern gets 1 / `share` of the iterations, and at most what
+/// `opt` has left of the time.
 std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terrain& terrain,
                                                    const ContactSchedule& schedule,
                                                    const SrbdPhaseFormulation::Options& options,
                                                    SolverOptions opt,
-                                                   const ProgressCallback& progress) {
+                                                   const ProgressCallback& progress,
+                                                   int share = 1) {
   const int iterations = std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare);
   if (p.terrain.type == TerrainType::kFlat || iterations > p.solver.max_iter / 2)
     return std::nullopt;
@@ -232,8 +241,8 @@ std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terra
                                  std::min(box.resolution, 0.5 * kStage0Smoothing), 0.0,
                                  kStage0Smoothing);
   SrbdPhaseFormulation stage0(p, smoothed, schedule, options);
-  opt.max_iter = iterations;
-  opt.max_cpu_time = p.solver.max_cpu_time / kStage0CpuShare;
+  opt.max_iter = std::max(1, iterations / share);
+  opt.max_cpu_time = std::min(opt.max_cpu_time, p.solver.max_cpu_time / kStage0CpuShare);
   return SolveTask(stage0.nlp(), opt, progress, p);
 }
 
@@ -249,7 +258,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   Problem& p = result.problem;
   const std::unique_ptr<Terrain> terrain = std::move(checked);  // of p.terrain
   ResolveNominal(p, *terrain);
-  const ContactSchedule schedule = ResolveSchedule(p);
+  ContactSchedule schedule = ResolveSchedule(p);
 
   SolverOptions opt = SolverOptionsFor(p);
   auto solve = [&](Nlp& nlp) { return SolveTask(nlp, opt, progress, p); };
@@ -259,12 +268,41 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // from the stage-1 plan; it is skipped when that plan already clears the terrain.
   SrbdPhaseFormulation::Options relaxed_options;
   relaxed_options.swing_clearance = false;
-  SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);
   // Where stance feet may stand in the later stages (EvenGroundBounds, below).
   const FootholdRegions even_ground_regions = EvenGround(p, *terrain);
   // Stage 0: the same problem on a smoothed copy of the terrain first (SolveOnSmoothedTerrain).
   std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
                                                             relaxed_options, opt, progress);
+  // With the step timing optimized, the gait is the solver's to change, but only within
+  // the pattern it starts from: a walk cannot become a leap of both hind legs (the sweep's
+  // gap goals at x = 1.8) or a run with flight phases. When stage 0 from the pattern does
+  // not converge, stage 0 from gait.fallback_pattern is tried with a third of its share, and
+  // if that converges the plan continues from it (docs/formulation-srbd-phase.md, "Staged
+  // solve"). The result's problem then names the pattern it was planned from, so that
+  // solving it again gives the same plan.
+  if (zero && !zero->converged && zero->status != kStatusInterrupted &&
+      p.gait.optimize_timing && p.gait.fallback_pattern != "none") {
+    Problem fallback = p;
+    fallback.gait.pattern = p.gait.fallback_pattern;
+    fallback.gait.fallback_pattern = "none";
+    fallback.gait.phases.clear();  // explicit phases are replaced by the named pattern
+    const ContactSchedule fallback_schedule = ResolveSchedule(fallback);
+    std::optional<SolverResult> second =
+        SolveOnSmoothedTerrain(fallback, *terrain, fallback_schedule, relaxed_options,
+                               Remaining(opt, p, *zero), progress, kStage0FallbackShare);
+    if (second && (second->converged || second->status == kStatusInterrupted)) {
+      result.planner_note = "stage 0 from gait '" + p.gait.pattern +
+                            "' did not converge on the smoothed terrain; planned from '" +
+                            fallback.gait.pattern + "' (gait.fallback_pattern)";
+      AddEffort(*second, *zero);
+      zero = second;
+      schedule = fallback_schedule;
+      p.gait = fallback.gait;
+    } else if (second) {
+      AddEffort(*zero, *second);
+    }
+  }
+  SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);
   // A converged stage-0 plan starts stage 1, its stance footholds kept on the even ground
   // they stand on (EvenGroundBounds, below): on the smoothed copy a foothold can stand on
   // the ramp that replaces an edge, which on the real terrain is a riser or a rim (the

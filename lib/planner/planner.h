@@ -17,6 +17,9 @@ struct PlanResult {
   Trajectory trajectory;    ///< sampled at output.sample_dt
   VerifyReport verify;      ///< independent check on a 1 ms grid
   int n_jacobian_nonzeros = 0;
+  /// What the planner chose that the problem did not say (e.g. the gait.fallback_pattern it
+  /// planned from); appended to summary.message.
+  std::string planner_note;
 };
 
 /// Checks what Plan() would reject before solving: the formulation must be implemented and

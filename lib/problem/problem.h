@@ -50,6 +50,12 @@ struct GaitConfig {
   /// stage 2 and the check rounds (keeps the Jacobian sparse: a time can only fall in nearby
   /// phases).
   double switch_time_window = 0.5;
+  /// With optimize_timing, on terrain that gets a stage 0 (srbd_phase): the named pattern whose
+  /// stage 0 is tried when the one from `pattern` does not converge; if it converges, the plan
+  /// continues from it. "none": no second try. The loader resolves "auto" to "bound" for
+  /// quadrupeds and "run" for bipeds ("walk" if that is already the pattern), "none" for
+  /// other robots and for explicit phases.
+  std::string fallback_pattern = "auto";
   ContactSchedule phases;                   ///< explicit schedule (pattern == "explicit")
 };
 

@@ -856,7 +856,7 @@ const std::vector<std::string> kBaseKeys = {"pos", "rpy", "lin_vel", "ang_vel"};
 const std::vector<std::string> kFreeCoords = {"x", "y", "z", "roll", "pitch", "yaw"};
 const std::vector<std::string> kGaitKeys = {"pattern", "steps_per_foot", "optimize_timing",
                                             "phase_duration_bounds", "switch_time_window",
-                                            "phases"};
+                                            "fallback_pattern", "phases"};
 const std::vector<std::string> kPhaseKeys = {"contact_at_start", "durations"};
 const std::vector<std::string> kDiscretizationKeys = {"base_poly_duration", "dt_dynamics",
                                                       "dt_range_of_motion", "polys_per_swing",
@@ -1077,6 +1077,51 @@ std::string DefaultPattern(int n_feet) {
   return fits.empty() ? defaults.pattern : fits.front();
 }
 
+/// What gait.fallback_pattern "auto" stands for (GaitConfig::fallback_pattern): a pattern
+/// that moves pairs of feet together (bound) or has flight phases (run), which the walk does
+/// not; "none" where there is no such pattern or the phases are explicit.
+std::string AutoFallbackPattern(const std::string& pattern, int n_feet) {
+  std::string fallback = "none";
+  if (n_feet == 4) fallback = "bound";
+  if (n_feet == 2) fallback = "run";
+  if (pattern == "explicit") return "none";
+  if (fallback == pattern) return "walk";
+  return fallback;
+}
+
+/// Reads gait.fallback_pattern (resolved against the pattern already read).
+void ReadFallbackPattern(const At& at, const RobotModel& robot, GaitConfig* gait) {
+  const int n_feet = robot.NumFeet();
+  if (!at.present) {
+    gait->fallback_pattern = AutoFallbackPattern(gait->pattern, n_feet);
+    return;
+  }
+  std::vector<std::string> choices = {"auto", "none"};
+  for (const auto& name : PatternsFor(n_feet))
+    if (name != "stand") choices.push_back(name);
+  const std::string got = ReadText(at, "a gait pattern name, auto or none (" +
+                                           JoinNames(choices) + ")");
+  if (EqualsIgnoreCase(got, "auto")) {
+    gait->fallback_pattern = AutoFallbackPattern(gait->pattern, n_feet);
+    return;
+  }
+  if (EqualsIgnoreCase(got, "none")) {
+    gait->fallback_pattern = "none";
+    return;
+  }
+  const GaitPatternInfo* info = FindPattern(got);
+  if (!info || !PatternFits(*info, n_feet) || info->name == "stand") {
+    Fail(at, "expected auto, none or a moving gait pattern for robot '" + robot.name +
+                 "' with " + std::to_string(n_feet) + " feet (" + JoinNames(choices) +
+                 "), got '" + got + "'");
+  }
+  if (info->name == gait->pattern) {
+    Fail(at, "the fallback is the pattern itself ('" + got +
+                 "'); give another pattern, or none for no second try");
+  }
+  gait->fallback_pattern = info->name;
+}
+
 void ReadGait(const At& at, const RobotModel& robot, double duration, GaitConfig* gait) {
   CheckMap(at, kGaitKeys);
   const int n_feet = robot.NumFeet();
@@ -1109,6 +1154,7 @@ void ReadGait(const At& at, const RobotModel& robot, double duration, GaitConfig
     }
     gait->pattern = "explicit";
     gait->phases = ReadPhases(phases, robot, duration);
+    ReadFallbackPattern(Child(at, "fallback_pattern"), robot, gait);
     return;
   }
   gait->phases.clear();
@@ -1145,6 +1191,18 @@ void ReadGait(const At& at, const RobotModel& robot, double duration, GaitConfig
     MakeGait(gait->pattern, n_feet, gait->steps_per_foot, duration);
   } catch (const std::invalid_argument& e) {
     Fail(pattern, e.what());
+  }
+  const At fallback = Child(at, "fallback_pattern");
+  ReadFallbackPattern(fallback, robot, gait);
+  if (gait->fallback_pattern != "none") {
+    try {
+      MakeGait(gait->fallback_pattern, n_feet, gait->steps_per_foot, duration);
+    } catch (const std::invalid_argument& e) {
+      // A fallback the file names must be buildable; "auto" just has none then.
+      const bool automatic = !fallback.present || EqualsIgnoreCase(fallback.node.Scalar(), "auto");
+      if (!automatic) Fail(fallback, e.what());
+      gait->fallback_pattern = "none";
+    }
   }
 }
 
@@ -1529,6 +1587,7 @@ YAML::Node ProblemToNode(const Problem& p) {
   gait["optimize_timing"] = p.gait.optimize_timing;
   gait["phase_duration_bounds"] = NumList(p.gait.phase_duration_bounds);
   gait["switch_time_window"] = Num(p.gait.switch_time_window);
+  gait["fallback_pattern"] = p.gait.fallback_pattern;
   n["gait"] = gait;
 
   YAML::Node d(YAML::NodeType::Map);
