@@ -32,8 +32,15 @@ constexpr int kStage0CpuShare = 2;
 // Stage 0 from gait.fallback_pattern gets a third of stage 0's iterations (100 of the default
 // 3000): every stage 0 measured that converged did so within 105 iterations (the bounds at
 // x = 1.8 of the issue-6 sweep's gap: 21 and 29), and the plans that pass after a failed
-// stage 0 need the rest of the budget (gap at (1.5, 0): 841 iterations, 41 s).
+// stage 0 need the rest of the budget (gap at (1.5, 0): 691 iterations, 36 s).
 constexpr int kStage0FallbackShare = 3;
+// When there is a fallback, stage 0 from the gait's own pattern gets half of its iterations
+// (150 of 3000). The stage 0s with optimized timing that converged took at most 96
+// iterations (the issue-6 sweep, the public problems, two other BLAS kernels); one that is
+// cut still has the fallback, and then the usual guess, as before. Measured in session 11:
+// biped_chimney_lr 390 -> 240 iterations, the sweep's gap goals at x = 1.5 and 1.8 150 fewer
+// each, the same plans.
+constexpr int kStage0ShareWithFallback = 2;
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 // [m] Once a round adds clearance rows, the swings of that round and the later ones stay
 // above an upper envelope of the terrain that rises this far before every edge (Check rounds
@@ -224,8 +231,8 @@ void CheckPlannable(const Problem& problem) { CheckedTerrain(problem); }
 /// stage-1 problem. A try with a small share of the budget: where the smoothed problem is
 /// not solved quickly (biped_chimney_lr: 1416 iterations), stage 1 starts from the usual
 /// guess. None on flat ground (nothing to smooth) or when max_iter is too small to share.
-/// A try from gait.fallback_pattern gets 1 / `share` of the iterations, and at most what
-/// `opt` has left of the time.
+/// It gets 1 / `share` of those iterations (kStage0ShareWithFallback, kStage0FallbackShare),
+/// and at most what `opt` has left of the time.
 std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terrain& terrain,
                                                    const ContactSchedule& schedule,
                                                    const SrbdPhaseFormulation::Options& options,
@@ -271,8 +278,10 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // Where stance feet may stand in the later stages (EvenGroundBounds, below).
   const FootholdRegions even_ground_regions = EvenGround(p, *terrain);
   // Stage 0: the same problem on a smoothed copy of the terrain first (SolveOnSmoothedTerrain).
-  std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
-                                                            relaxed_options, opt, progress);
+  const bool has_fallback = p.gait.optimize_timing && p.gait.fallback_pattern != "none";
+  std::optional<SolverResult> zero =
+      SolveOnSmoothedTerrain(p, *terrain, schedule, relaxed_options, opt, progress,
+                             has_fallback ? kStage0ShareWithFallback : 1);
   // With the step timing optimized, the gait is the solver's to change, but only within
   // the pattern it starts from: a walk cannot become a leap of both hind legs (the sweep's
   // gap goals at x = 1.8) or a run with flight phases. When stage 0 from the pattern does
@@ -280,8 +289,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // if that converges the plan continues from it (docs/formulation-srbd-phase.md, "Staged
   // solve"). The result's problem then names the pattern it was planned from, so that
   // solving it again gives the same plan.
-  if (zero && !zero->converged && zero->status != kStatusInterrupted &&
-      p.gait.optimize_timing && p.gait.fallback_pattern != "none") {
+  if (zero && !zero->converged && zero->status != kStatusInterrupted && has_fallback) {
     Problem fallback = p;
     fallback.gait.pattern = p.gait.fallback_pattern;
     fallback.gait.fallback_pattern = "none";
