@@ -1,8 +1,9 @@
 # A problem whose stage 0 from its gait pattern does not converge is planned from
 # gait.fallback_pattern (docs/formulation-srbd-phase.md, "Staged solve"): the summary says so,
 # the written problem.yaml names the pattern it was planned from, and solving that file
-# again gives the same plan byte for byte without a second try. Arguments: CLI, PROBLEM,
-# OUT, FALLBACK (the pattern expected).
+# again gives the same plan byte for byte without the first try, SKIPPED iterations fewer
+# (stage 0 from the problem's own pattern, given up). Arguments: CLI, PROBLEM, OUT, FALLBACK
+# (the pattern expected), SKIPPED.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${CLI} solve ${PROBLEM} -o ${OUT}/a -q --no-render RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -37,8 +38,9 @@ file(READ ${OUT}/b/summary.json summary_b)
 string(JSON message_b GET "${summary_b}" message)
 string(JSON iterations_a GET "${summary}" iterations)
 string(JSON iterations_b GET "${summary_b}" iterations)
+math(EXPR skipped "${iterations_a} - ${iterations_b}")
 string(FIND "${message_b}" "fallback" at)
-if(NOT at EQUAL -1 OR NOT iterations_b LESS iterations_a)
-  message(FATAL_ERROR "the re-solve tried a fallback again (${iterations_b} iterations against "
-                      "${iterations_a}): ${message_b}")
+if(NOT at EQUAL -1 OR NOT skipped EQUAL SKIPPED)
+  message(FATAL_ERROR "the re-solve took ${iterations_b} iterations against ${iterations_a} "
+                      "(expected ${SKIPPED} fewer): ${message_b}")
 endif()

@@ -100,7 +100,8 @@ class SquareCost : public CostTerm {
   }
 };
 
-SolverResult SolveDiskLine(int feasible_iterations, bool with_cost, Nlp& nlp) {
+SolverResult SolveDiskLine(int feasible_iterations, bool with_cost, Nlp& nlp,
+                           int give_up_iteration = 0, double give_up_violation = 0) {
   VariableSet v;
   v.name = "v";
   v.initial = Eigen::Vector2d(3, 2);  // outside the disk, off the line
@@ -113,6 +114,8 @@ SolverResult SolveDiskLine(int feasible_iterations, bool with_cost, Nlp& nlp) {
   SolverOptions opt;
   opt.max_iter = 100;
   opt.feasible_iterations = feasible_iterations;
+  opt.give_up_iteration = give_up_iteration;
+  opt.give_up_violation = give_up_violation;
   return SolveNlp(nlp, opt, nullptr);
 }
 
@@ -138,6 +141,28 @@ TEST(Nlp, FeasibilityProblemEndsAfterFeasibleIterations) {
   EXPECT_EQ(cost_stop.iterations, cost.iterations);
   EXPECT_NEAR((cost_stop.x - cost.x).norm(), 0.0, 1e-12);
   EXPECT_NEAR(cost.x.squaredNorm(), 0.5, 1e-3);  // the point of the line nearest the origin
+}
+
+// give_up_iteration ends a solve whose violation has not come down to give_up_violation by
+// then; a solve that got there, or is still short of that iteration, is not touched.
+TEST(Nlp, SolveGivesUpWhenNotFeasibleByTheGivenIteration) {
+  Nlp plain_nlp, late_nlp, kept_nlp, cut_nlp;
+  const SolverResult plain = SolveDiskLine(0, false, plain_nlp);
+  ASSERT_TRUE(plain.converged);
+  ASSERT_GT(plain.iterations, 3);
+  // The rule's iteration is after convergence: nothing changes.
+  const SolverResult late = SolveDiskLine(0, false, late_nlp, plain.iterations + 5, 0.0);
+  EXPECT_EQ(late.status, plain.status);
+  EXPECT_EQ(late.iterations, plain.iterations);
+  // The violation came below a loose threshold before iteration 3: not given up.
+  const SolverResult kept = SolveDiskLine(0, false, kept_nlp, 3, 1e3);
+  EXPECT_EQ(kept.status, plain.status);
+  EXPECT_EQ(kept.iterations, plain.iterations);
+  // Still violated at iteration 3 (it needs more): given up there, not converged.
+  const SolverResult cut = SolveDiskLine(0, false, cut_nlp, 3, 1e-12);
+  EXPECT_EQ(cut.status, kStatusGivenUp);
+  EXPECT_FALSE(cut.converged);
+  EXPECT_EQ(cut.iterations, 3);
 }
 
 TEST(Nlp, OptionsComeFromTheProblemNotFromAStrayIpoptOpt) {

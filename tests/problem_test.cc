@@ -178,27 +178,34 @@ TEST(ProblemDefaults, MonopedDefaultsToHop) {
   EXPECT_EQ(Load("robot: monoped\n").gait.pattern, "hop");
 }
 
-TEST(ProblemDefaults, FallbackPatternMovesFeetTogetherOrHasFlight) {
-  // "auto": a pattern the walk cannot turn into, resolved at load time.
-  EXPECT_EQ(Load("robot: anymal\n").gait.fallback_pattern, "bound");
-  EXPECT_EQ(Load("robot: hyq\ngait: {pattern: trot}\n").gait.fallback_pattern, "bound");
-  EXPECT_EQ(Load("robot: anymal\ngait: {pattern: bound}\n").gait.fallback_pattern, "walk");
-  EXPECT_EQ(Load("robot: biped\n").gait.fallback_pattern, "run");
-  EXPECT_EQ(Load("robot: biped\ngait: {pattern: run}\n").gait.fallback_pattern, "walk");
-  EXPECT_EQ(Load("robot: monoped\n").gait.fallback_pattern, "none");
-  EXPECT_EQ(Load("robot: anymal\ngait: {fallback_pattern: AUTO}\n").gait.fallback_pattern,
-            "bound");
+TEST(ProblemDefaults, FallbackPatternMovesFeetTogether) {
+  auto fallback = [](const std::string& yaml) { return ResolveFallbackPattern(Load(yaml)); };
+  // "auto" (the default, kept as written): a pattern that moves feet together, which the
+  // optimized timing of a walk cannot produce.
+  EXPECT_EQ(Load("robot: anymal\n").gait.fallback_pattern, "auto");
+  EXPECT_EQ(fallback("robot: anymal\n"), "bound");
+  EXPECT_EQ(fallback("robot: hyq\ngait: {pattern: trot}\n"), "bound");
+  EXPECT_EQ(fallback("robot: anymal\ngait: {pattern: bound}\n"), "walk");
+  EXPECT_EQ(fallback("robot: biped\n"), "hop");
+  EXPECT_EQ(fallback("robot: biped\ngait: {pattern: hop}\n"), "walk");
+  EXPECT_EQ(fallback("robot: biped\ngait: {pattern: run}\n"), "hop");
+  EXPECT_EQ(fallback("robot: monoped\n"), "");
+  EXPECT_EQ(fallback("robot: anymal\ngait: {pattern: stand}\n"), "");
+  EXPECT_EQ(fallback("robot: anymal\ngait: {fallback_pattern: AUTO}\n"), "bound");
   // Named, or switched off.
   EXPECT_EQ(Load("robot: anymal\ngait: {fallback_pattern: Pace}\n").gait.fallback_pattern,
             "pace");
-  EXPECT_EQ(Load("robot: biped\ngait: {fallback_pattern: none}\n").gait.fallback_pattern,
+  EXPECT_EQ(fallback("robot: anymal\ngait: {fallback_pattern: Pace}\n"), "pace");
+  EXPECT_EQ(Load("robot: biped\ngait: {fallback_pattern: NONE}\n").gait.fallback_pattern,
             "none");
+  EXPECT_EQ(fallback("robot: biped\ngait: {fallback_pattern: none}\n"), "");
   // Explicit phases: none unless one is named.
   const std::string phases =
       "robot: biped\nduration: 2\ngait:\n  phases:\n    L: {durations: [1.0, 0.2, 0.8]}\n"
       "    R: {durations: [2.0]}\n";
-  EXPECT_EQ(Load(phases).gait.fallback_pattern, "none");
-  EXPECT_EQ(Load(phases + "  fallback_pattern: run\n").gait.fallback_pattern, "run");
+  EXPECT_EQ(fallback(phases), "");
+  EXPECT_EQ(fallback(phases + "  fallback_pattern: auto\n"), "");
+  EXPECT_EQ(fallback(phases + "  fallback_pattern: run\n"), "run");
 }
 
 TEST(ProblemDefaults, EmptyMappingsMeanDefaults) {
@@ -743,6 +750,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"fallback_itself", "gait: {pattern: bound, fallback_pattern: Bound}\n", {},
                 "bad.yaml", 1, 42, "gait.fallback_pattern",
                 "the fallback is the pattern itself ('Bound')"},
+        BadCase{"fallback_itself_monoped", "robot: monoped\ngait: {fallback_pattern: hop}\n", {},
+                "bad.yaml", 2, 26, "gait.fallback_pattern", "the fallback is the pattern itself"},
         BadCase{"fallback_not_text", "gait: {fallback_pattern: [bound]}\n", {}, "bad.yaml", 1,
                 26, "gait.fallback_pattern", "expected a gait pattern name, auto or none"},
         BadCase{"odd_width", "output:\n  render: {width: 961}\n", {}, "bad.yaml", 2, 19,

@@ -26,6 +26,11 @@ struct SolverOptions {
   /// Ipopt does with acceptable points, at the last such iterate when its line search would
   /// have to enter the restoration phase or that phase fails. Ignored for an NLP with costs.
   int feasible_iterations = 0;
+  /// If > 0: a solve whose constraint violation (Ipopt's inf_pr, the progress column) has
+  /// not once come down to give_up_violation by this iteration ends there, with status
+  /// kStatusGivenUp (not converged). For a try that has a second way to go when it fails.
+  int give_up_iteration = 0;
+  double give_up_violation = 0;
 };
 
 /// One line of progress, reported after every solver iteration.
@@ -64,6 +69,8 @@ void ClearSolverStop();
 
 /// SolverResult::status of a solve stopped by RequestSolverStop (SIGINT/SIGTERM in the CLI).
 constexpr const char* kStatusInterrupted = "interrupted";
+/// Status of a solve ended by SolverOptions::give_up_iteration.
+constexpr const char* kStatusGivenUp = "Given_Up_Infeasible";
 
 /// "3.11.9" or similar.
 std::string SolverVersion();

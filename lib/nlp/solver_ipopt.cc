@@ -7,12 +7,14 @@
 #include <IpTNLP.hpp>
 #include <IpoptConfig.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <ctime>
 #include <cmath>
 #include <stdexcept>
@@ -44,8 +46,10 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 /// Ipopt's TNLP view of an Nlp.
 class IpoptAdapter : public Ipopt::TNLP {
  public:
-  IpoptAdapter(Nlp& nlp, const ProgressCallback& progress)
-      : nlp_(nlp), progress_(progress), start_(Clock::now()) {
+  IpoptAdapter(Nlp& nlp, const ProgressCallback& progress, const SolverOptions& options)
+      : nlp_(nlp), progress_(progress), start_(Clock::now()),
+        give_up_iteration_(options.give_up_iteration),
+        give_up_violation_(options.give_up_violation) {
     x_.resize(nlp.n_variables());
     g_.resize(nlp.n_constraints());
   }
@@ -146,7 +150,12 @@ class IpoptAdapter : public Ipopt::TNLP {
       info.elapsed_s = Seconds(start_, Clock::now());
       progress_(info);
     }
-    return g_stop_requested == 0;  // false: Ipopt stops with User_Requested_Stop
+    least_violation_ = std::min(least_violation_, inf_pr);
+    if (give_up_iteration_ > 0 && iter >= give_up_iteration_ &&
+        !(least_violation_ <= give_up_violation_))
+      given_up_ = true;
+    // false: Ipopt stops with User_Requested_Stop
+    return g_stop_requested == 0 && !given_up_;
   }
 
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
@@ -160,6 +169,7 @@ class IpoptAdapter : public Ipopt::TNLP {
   double final_obj_ = 0;
   double eval_s_ = 0;
   int iterations_ = 0;
+  bool given_up_ = false;
 
  private:
   void Load(Index n, const Number* x) { x_ = Eigen::Map<const Eigen::VectorXd>(x, n); }
@@ -167,6 +177,9 @@ class IpoptAdapter : public Ipopt::TNLP {
   Nlp& nlp_;
   const ProgressCallback& progress_;
   Clock::time_point start_;
+  const int give_up_iteration_;
+  const double give_up_violation_;
+  double least_violation_ = std::numeric_limits<double>::infinity();
   Eigen::VectorXd x_, g_;
 };
 
@@ -264,7 +277,7 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
                  "recorded in the result's problem.yaml or summary.json)\n", file.c_str());
   }
 
-  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, progress);
+  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, progress, options);
   const auto t0 = Clock::now();
   const std::clock_t c0 = std::clock();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
@@ -274,6 +287,8 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   SolverResult r;
   r.status = status == Ipopt::User_Requested_Stop && SolverStopRequested()
                  ? std::string(kStatusInterrupted)
+             : status == Ipopt::User_Requested_Stop && adapter->given_up_
+                 ? std::string(kStatusGivenUp)
                  : StatusName(status);
   r.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   r.iterations = adapter->iterations_;

@@ -30,17 +30,18 @@ constexpr int kStage0IterShare = 10;
 constexpr int kStage0MinIter = 50;
 constexpr int kStage0CpuShare = 2;
 // Stage 0 from gait.fallback_pattern gets a third of stage 0's iterations (100 of the default
-// 3000): every stage 0 measured that converged did so within 105 iterations (the bounds at
-// x = 1.8 of the issue-6 sweep's gap: 21 and 29), and the plans that pass after a failed
-// stage 0 need the rest of the budget (gap at (1.5, 0): 691 iterations, 36 s).
+// 3000): every stage 0 with optimized timing that converged in session 11's measurements took
+// at most 96 (the fallback's at the issue-6 sweep's gap goals 21-29, biped_chimney_lr's hop
+// 72), and a plan that passes after a failed stage 0 may need the rest of the budget (the
+// sweep's gap at (1.5, 0): 691 iterations, 36 s of 60).
 constexpr int kStage0FallbackShare = 3;
-// When there is a fallback, stage 0 from the gait's own pattern gets half of its iterations
-// (150 of 3000). The stage 0s with optimized timing that converged took at most 96
-// iterations (the issue-6 sweep, the public problems, two other BLAS kernels); one that is
-// cut still has the fallback, and then the usual guess, as before. Measured in session 11:
-// biped_chimney_lr 390 -> 240 iterations, the sweep's gap goals at x = 1.5 and 1.8 150 fewer
-// each, the same plans.
-constexpr int kStage0ShareWithFallback = 2;
+// When there is a fallback, stage 0 from the gait's own pattern is given up at half its
+// iterations (150 of 300) if its constraint violation (the progress column) has not once come
+// down to this by then. Measured (session 10 and 11, 45 stage 0s): every stage 0 that
+// converged was feasible (violation <= 1e-3) by iteration 105; every one that did not had
+// a least violation of at least 0.28 by iteration 150. A slower one that is nearly feasible
+// keeps its 300 (hopper_chimney with 0.05 s base pieces converged at iteration 174).
+constexpr double kStage0GiveUpViolation = 0.1;
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 // [m] Once a round adds clearance rows, the swings of that round and the later ones stay
 // above an upper envelope of the terrain that rises this far before every edge (Check rounds
@@ -99,6 +100,7 @@ std::string ExplainStatus(const std::string& status) {
   if (status == "Invalid_Number_Detected")
     return "a cost, constraint or derivative evaluated to NaN or Inf";
   if (status == "Diverging_Iterates") return "the iterates diverged";
+  if (status == kStatusGivenUp) return "given up: not feasible by the planner's deadline";
   if (status == "Search_Direction_Becomes_Too_Small") return "no further progress possible";
   if (status == "Error_In_Step_Computation") return "the linear solver failed";
   if (status == "Not_Enough_Degrees_Of_Freedom") return "more equality constraints than variables";
@@ -231,15 +233,21 @@ void CheckPlannable(const Problem& problem) { CheckedTerrain(problem); }
 /// stage-1 problem. A try with a small share of the budget: where the smoothed problem is
 /// not solved quickly (biped_chimney_lr: 1416 iterations), stage 1 starts from the usual
 /// guess. None on flat ground (nothing to smooth) or when max_iter is too small to share.
-/// It gets 1 / `share` of those iterations (kStage0ShareWithFallback, kStage0FallbackShare),
-/// and at most what `opt` has left of the time.
+/// A try from gait.fallback_pattern gets 1 / `share` of those iterations
+/// (kStage0FallbackShare), and at most the time `opt` allows. `opt` may also set a
+/// give-up rule (kStage0GiveUpViolation).
+/// Stage 0's iterations: max_iter / kStage0IterShare, at least kStage0MinIter.
+int Stage0Iterations(const Problem& p) {
+  return std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare);
+}
+
 std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terrain& terrain,
                                                    const ContactSchedule& schedule,
                                                    const SrbdPhaseFormulation::Options& options,
                                                    SolverOptions opt,
                                                    const ProgressCallback& progress,
                                                    int share = 1) {
-  const int iterations = std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare);
+  const int iterations = Stage0Iterations(p);
   if (p.terrain.type == TerrainType::kFlat || iterations > p.solver.max_iter / 2)
     return std::nullopt;
   // Grid fine enough for the average to smooth (TaskBoxOf coarsens it for large tasks).
@@ -278,36 +286,49 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // Where stance feet may stand in the later stages (EvenGroundBounds, below).
   const FootholdRegions even_ground_regions = EvenGround(p, *terrain);
   // Stage 0: the same problem on a smoothed copy of the terrain first (SolveOnSmoothedTerrain).
-  const bool has_fallback = p.gait.optimize_timing && p.gait.fallback_pattern != "none";
-  std::optional<SolverResult> zero =
-      SolveOnSmoothedTerrain(p, *terrain, schedule, relaxed_options, opt, progress,
-                             has_fallback ? kStage0ShareWithFallback : 1);
+  const std::string fallback_pattern =
+      p.gait.optimize_timing ? ResolveFallbackPattern(p) : std::string();
+  SolverOptions stage0_opt = opt;
+  if (!fallback_pattern.empty()) {
+    stage0_opt.give_up_iteration = Stage0Iterations(p) / 2;
+    stage0_opt.give_up_violation = kStage0GiveUpViolation;
+  }
+  std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
+                                                            relaxed_options, stage0_opt, progress);
   // With the step timing optimized, the gait is the solver's to change, but only within
-  // the pattern it starts from: a walk cannot become a leap of both hind legs (the sweep's
-  // gap goals at x = 1.8) or a run with flight phases. When stage 0 from the pattern does
-  // not converge, stage 0 from gait.fallback_pattern is tried with a third of its share, and
-  // if that converges the plan continues from it (docs/formulation-srbd-phase.md, "Staged
-  // solve"). The result's problem then names the pattern it was planned from, so that
-  // solving it again gives the same plan.
-  if (zero && !zero->converged && zero->status != kStatusInterrupted && has_fallback) {
+  // the pattern it starts from: each foot keeps its phases in their order, so a walk cannot
+  // become a leap of both hind legs (the sweep's gap goals at x = 1.8). When stage 0 from
+  // the pattern does not converge, stage 0 from gait.fallback_pattern is tried with a third
+  // of its iterations and what is left of its time, and if that converges the plan continues
+  // from it (docs/formulation-srbd-phase.md, "Staged solve"). The result's problem then
+  // names the pattern it was planned from, so that solving it again gives the same plan.
+  if (zero && !zero->converged && zero->status != kStatusInterrupted &&
+      !SolverStopRequested() && !fallback_pattern.empty()) {
     Problem fallback = p;
-    fallback.gait.pattern = p.gait.fallback_pattern;
+    fallback.gait.pattern = fallback_pattern;
     fallback.gait.fallback_pattern = "none";
     fallback.gait.phases.clear();  // explicit phases are replaced by the named pattern
     const ContactSchedule fallback_schedule = ResolveSchedule(fallback);
+    SolverOptions fallback_opt = Remaining(opt, p, *zero);
+    fallback_opt.max_cpu_time =
+        std::max(1.0, std::min(fallback_opt.max_cpu_time,
+                               p.solver.max_cpu_time / kStage0CpuShare - zero->cpu_time_s));
     std::optional<SolverResult> second =
         SolveOnSmoothedTerrain(fallback, *terrain, fallback_schedule, relaxed_options,
-                               Remaining(opt, p, *zero), progress, kStage0FallbackShare);
-    if (second && (second->converged || second->status == kStatusInterrupted)) {
+                               fallback_opt, progress, kStage0FallbackShare);
+    if (second && second->converged) {
       result.planner_note = "stage 0 from gait '" + p.gait.pattern +
                             "' did not converge on the smoothed terrain; planned from '" +
-                            fallback.gait.pattern + "' (gait.fallback_pattern)";
+                            fallback_pattern + "' (gait.fallback_pattern)";
       AddEffort(*second, *zero);
       zero = second;
       schedule = fallback_schedule;
       p.gait = fallback.gait;
     } else if (second) {
       AddEffort(*zero, *second);
+      // Interrupted during the fallback: the written iterate is the first stage 0's, of the
+      // problem's own pattern.
+      if (second->status == kStatusInterrupted) zero->status = kStatusInterrupted;
     }
   }
   SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);

@@ -71,4 +71,16 @@ ContactSchedule ResolveSchedule(const Problem& problem) {
   }
 }
 
+std::string ResolveFallbackPattern(const Problem& problem) {
+  const std::string& named = problem.gait.fallback_pattern;
+  if (named == "none") return "";
+  if (named != "auto") return named;
+  const std::string& pattern = problem.gait.pattern;
+  if (pattern == "explicit" || pattern == "stand") return "";
+  const int n_feet = problem.robot.NumFeet();
+  const std::string together = n_feet == 4 ? "bound" : n_feet == 2 ? "hop" : "";
+  if (together.empty()) return "";
+  return together == pattern ? "walk" : together;
+}
+
 }  // namespace towr

@@ -52,9 +52,7 @@ struct GaitConfig {
   double switch_time_window = 0.5;
   /// With optimize_timing, on terrain that gets a stage 0 (srbd_phase): the named pattern whose
   /// stage 0 is tried when the one from `pattern` does not converge; if it converges, the plan
-  /// continues from it. "none": no second try. The loader resolves "auto" to "bound" for
-  /// quadrupeds and "run" for bipeds ("walk" if that is already the pattern), "none" for
-  /// other robots and for explicit phases.
+  /// continues from it. "none": no second try; "auto": see ResolveFallbackPattern.
   std::string fallback_pattern = "auto";
   ContactSchedule phases;                   ///< explicit schedule (pattern == "explicit")
 };
@@ -181,5 +179,11 @@ void ResolveNominal(Problem& problem, const Terrain& terrain);
 /// The schedule to use: the explicit phases or the named pattern built for the robot.
 /// Throws InputError (key "gait") if inconsistent.
 ContactSchedule ResolveSchedule(const Problem& problem);
+
+/// The pattern gait.fallback_pattern names, "" for none. "auto" is a pattern that moves
+/// feet together, which optimized timing cannot make of a walk: "bound" for quadrupeds,
+/// "hop" for bipeds ("walk" if that is already the pattern); none for other robots, for a
+/// stand and for explicit phases.
+std::string ResolveFallbackPattern(const Problem& problem);
 
 }  // namespace towr

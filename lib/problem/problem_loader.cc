@@ -1077,36 +1077,20 @@ std::string DefaultPattern(int n_feet) {
   return fits.empty() ? defaults.pattern : fits.front();
 }
 
-/// What gait.fallback_pattern "auto" stands for (GaitConfig::fallback_pattern): a pattern
-/// that moves pairs of feet together (bound) or has flight phases (run), which the walk does
-/// not; "none" where there is no such pattern or the phases are explicit.
-std::string AutoFallbackPattern(const std::string& pattern, int n_feet) {
-  std::string fallback = "none";
-  if (n_feet == 4) fallback = "bound";
-  if (n_feet == 2) fallback = "run";
-  if (pattern == "explicit") return "none";
-  if (fallback == pattern) return "walk";
-  return fallback;
-}
-
-/// Reads gait.fallback_pattern (resolved against the pattern already read).
+/// Reads gait.fallback_pattern: auto, none or a moving pattern for the robot other than the
+/// pattern itself (read before). Kept as written (lower case); ResolveFallbackPattern says
+/// what "auto" is.
 void ReadFallbackPattern(const At& at, const RobotModel& robot, GaitConfig* gait) {
   const int n_feet = robot.NumFeet();
-  if (!at.present) {
-    gait->fallback_pattern = AutoFallbackPattern(gait->pattern, n_feet);
-    return;
-  }
+  gait->fallback_pattern = "auto";
+  if (!at.present) return;
   std::vector<std::string> choices = {"auto", "none"};
   for (const auto& name : PatternsFor(n_feet))
     if (name != "stand") choices.push_back(name);
   const std::string got = ReadText(at, "a gait pattern name, auto or none (" +
                                            JoinNames(choices) + ")");
-  if (EqualsIgnoreCase(got, "auto")) {
-    gait->fallback_pattern = AutoFallbackPattern(gait->pattern, n_feet);
-    return;
-  }
-  if (EqualsIgnoreCase(got, "none")) {
-    gait->fallback_pattern = "none";
+  if (EqualsIgnoreCase(got, "auto") || EqualsIgnoreCase(got, "none")) {
+    gait->fallback_pattern = EqualsIgnoreCase(got, "auto") ? "auto" : "none";
     return;
   }
   const GaitPatternInfo* info = FindPattern(got);
@@ -1192,18 +1176,7 @@ void ReadGait(const At& at, const RobotModel& robot, double duration, GaitConfig
   } catch (const std::invalid_argument& e) {
     Fail(pattern, e.what());
   }
-  const At fallback = Child(at, "fallback_pattern");
-  ReadFallbackPattern(fallback, robot, gait);
-  if (gait->fallback_pattern != "none") {
-    try {
-      MakeGait(gait->fallback_pattern, n_feet, gait->steps_per_foot, duration);
-    } catch (const std::invalid_argument& e) {
-      // A fallback the file names must be buildable; "auto" just has none then.
-      const bool automatic = !fallback.present || EqualsIgnoreCase(fallback.node.Scalar(), "auto");
-      if (!automatic) Fail(fallback, e.what());
-      gait->fallback_pattern = "none";
-    }
-  }
+  ReadFallbackPattern(Child(at, "fallback_pattern"), robot, gait);
 }
 
 void ReadDiscretization(const At& at, Discretization* d) {
