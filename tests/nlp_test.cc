@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "nlp/nlp.h"
 #include "nlp/solver.h"
@@ -101,7 +103,8 @@ class SquareCost : public CostTerm {
 };
 
 SolverResult SolveDiskLine(int feasible_iterations, bool with_cost, Nlp& nlp,
-                           int give_up_iteration = 0, double give_up_violation = 0) {
+                           int give_up_iteration = 0, double give_up_violation = 0,
+                           std::vector<double>* violations = nullptr) {
   VariableSet v;
   v.name = "v";
   v.initial = Eigen::Vector2d(3, 2);  // outside the disk, off the line
@@ -116,7 +119,12 @@ SolverResult SolveDiskLine(int feasible_iterations, bool with_cost, Nlp& nlp,
   opt.feasible_iterations = feasible_iterations;
   opt.give_up_iteration = give_up_iteration;
   opt.give_up_violation = give_up_violation;
-  return SolveNlp(nlp, opt, nullptr);
+  ProgressCallback record;
+  if (violations)
+    record = [violations](const IterationInfo& i) {
+      violations->push_back(i.constraint_violation);
+    };
+  return SolveNlp(nlp, opt, record);
 }
 
 // A feasibility problem (no costs) with feasible_iterations = 1 ends at its first feasible
@@ -143,26 +151,34 @@ TEST(Nlp, FeasibilityProblemEndsAfterFeasibleIterations) {
   EXPECT_NEAR(cost.x.squaredNorm(), 0.5, 1e-3);  // the point of the line nearest the origin
 }
 
-// give_up_iteration ends a solve whose violation has not come down to give_up_violation by
-// then; a solve that got there, or is still short of that iteration, is not touched.
+// give_up_iteration ends a solve whose violation (the progress column) has not once come
+// down to give_up_violation by then; a solve that got there earlier, or is still short of
+// that iteration, is not touched.
 TEST(Nlp, SolveGivesUpWhenNotFeasibleByTheGivenIteration) {
   Nlp plain_nlp, late_nlp, kept_nlp, cut_nlp;
-  const SolverResult plain = SolveDiskLine(0, false, plain_nlp);
+  std::vector<double> v;  // the plain solve's violation per iteration (0, 1, ...)
+  const SolverResult plain = SolveDiskLine(0, false, plain_nlp, 0, 0, &v);
   ASSERT_TRUE(plain.converged);
-  ASSERT_GT(plain.iterations, 3);
+  ASSERT_GT(plain.iterations, 4);
+  ASSERT_EQ(v.size(), static_cast<size_t>(plain.iterations + 1));
   // The rule's iteration is after convergence: nothing changes.
   const SolverResult late = SolveDiskLine(0, false, late_nlp, plain.iterations + 5, 0.0);
   EXPECT_EQ(late.status, plain.status);
   EXPECT_EQ(late.iterations, plain.iterations);
-  // The violation came below a loose threshold before iteration 3: not given up.
-  const SolverResult kept = SolveDiskLine(0, false, kept_nlp, 3, 1e3);
+  // The least value so far counts, not the one at the rule's iteration: this solve's
+  // violation rises again at iteration 2, and with the rule at 2 and the threshold at
+  // iteration 1's value it is not given up.
+  ASSERT_GT(v[2], v[1]);
+  ASSERT_LT(v[1], v[0]);
+  const SolverResult kept = SolveDiskLine(0, false, kept_nlp, 2, v[1]);
   EXPECT_EQ(kept.status, plain.status);
   EXPECT_EQ(kept.iterations, plain.iterations);
-  // Still violated at iteration 3 (it needs more): given up there, not converged.
-  const SolverResult cut = SolveDiskLine(0, false, cut_nlp, 3, 1e-12);
+  // Never down to a threshold below every value up to iteration 4: given up there.
+  const double below = 0.5 * *std::min_element(v.begin(), v.begin() + 5);
+  const SolverResult cut = SolveDiskLine(0, false, cut_nlp, 4, below);
   EXPECT_EQ(cut.status, kStatusGivenUp);
   EXPECT_FALSE(cut.converged);
-  EXPECT_EQ(cut.iterations, 3);
+  EXPECT_EQ(cut.iterations, 4);
 }
 
 TEST(Nlp, OptionsComeFromTheProblemNotFromAStrayIpoptOpt) {

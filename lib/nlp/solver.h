@@ -26,9 +26,10 @@ struct SolverOptions {
   /// Ipopt does with acceptable points, at the last such iterate when its line search would
   /// have to enter the restoration phase or that phase fails. Ignored for an NLP with costs.
   int feasible_iterations = 0;
-  /// If > 0: a solve whose constraint violation (Ipopt's inf_pr, the progress column) has
-  /// not once come down to give_up_violation by this iteration ends there, with status
-  /// kStatusGivenUp (not converged). For a try that has a second way to go when it fails.
+  /// If > 0: a solve whose constraint violation (IterationInfo::constraint_violation, Ipopt's
+  /// internally scaled inf_pr, not the unscaled violation above) has not once come down to
+  /// give_up_violation by this iteration ends there, with status kStatusGivenUp (not
+  /// converged). For a try that has a second way to go when it fails.
   int give_up_iteration = 0;
   double give_up_violation = 0;
 };

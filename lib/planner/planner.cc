@@ -35,12 +35,15 @@ constexpr int kStage0CpuShare = 2;
 // 72), and a plan that passes after a failed stage 0 may need the rest of the budget (the
 // sweep's gap at (1.5, 0): 691 iterations, 36 s of 60).
 constexpr int kStage0FallbackShare = 3;
-// When there is a fallback, stage 0 from the gait's own pattern is given up at half its
-// iterations (150 of 300) if its constraint violation (the progress column) has not once come
-// down to this by then. Measured (session 10 and 11, 45 stage 0s): every stage 0 that
-// converged was feasible (violation <= 1e-3) by iteration 105; every one that did not had
-// a least violation of at least 0.28 by iteration 150. A slower one that is nearly feasible
-// keeps its 300 (hopper_chimney with 0.05 s base pieces converged at iteration 174).
+// When there is a fallback, stage 0 from the gait's own pattern is given up at iteration
+// kStage0GiveUpIter (150 of its 300; half its iterations if that is more) if its constraint
+// violation (the progress column: Ipopt's scaled inf_pr) has not once come down to
+// kStage0GiveUpViolation by then. Measured (sessions 10 and 11, about 45 stage 0s): every
+// stage 0 that converged was feasible (violation <= 1e-3) by iteration 105; every one that
+// did not had a violation of at least 0.28 at iteration 150 (the least over its iterations
+// up to 150 in session 11's sweep data). A slower stage 0 that is nearly feasible keeps its
+// 300; one that is given up still has the fallback, and then the usual guess.
+constexpr int kStage0GiveUpIter = 150;
 constexpr double kStage0GiveUpViolation = 0.1;
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 // [m] Once a round adds clearance rows, the swings of that round and the later ones stay
@@ -224,6 +227,11 @@ std::unique_ptr<Terrain> CheckedTerrain(const Problem& problem) {
 
 void CheckPlannable(const Problem& problem) { CheckedTerrain(problem); }
 
+/// Stage 0's iterations: max_iter / kStage0IterShare, at least kStage0MinIter.
+int Stage0Iterations(const Problem& p) {
+  return std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare);
+}
+
 /// Stage 0 of the srbd_phase planner: the stage-1 problem (`options`) on a smoothed copy of
 /// the terrain (heights averaged over +-kStage0Smoothing, a C2 B-spline). Edges, steps and
 /// kinks have no gradient (or a jump) in the real terrain, so a foothold or a swing that
@@ -236,11 +244,6 @@ void CheckPlannable(const Problem& problem) { CheckedTerrain(problem); }
 /// A try from gait.fallback_pattern gets 1 / `share` of those iterations
 /// (kStage0FallbackShare), and at most the time `opt` allows. `opt` may also set a
 /// give-up rule (kStage0GiveUpViolation).
-/// Stage 0's iterations: max_iter / kStage0IterShare, at least kStage0MinIter.
-int Stage0Iterations(const Problem& p) {
-  return std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare);
-}
-
 std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terrain& terrain,
                                                    const ContactSchedule& schedule,
                                                    const SrbdPhaseFormulation::Options& options,
@@ -290,29 +293,35 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       p.gait.optimize_timing ? ResolveFallbackPattern(p) : std::string();
   SolverOptions stage0_opt = opt;
   if (!fallback_pattern.empty()) {
-    stage0_opt.give_up_iteration = Stage0Iterations(p) / 2;
+    stage0_opt.give_up_iteration = std::max(kStage0GiveUpIter, Stage0Iterations(p) / 2);
     stage0_opt.give_up_violation = kStage0GiveUpViolation;
   }
   std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
                                                             relaxed_options, stage0_opt, progress);
-  // With the step timing optimized, the gait is the solver's to change, but only within
-  // the pattern it starts from: each foot keeps its phases in their order, so a walk cannot
-  // become a leap of both hind legs (the sweep's gap goals at x = 1.8). When stage 0 from
-  // the pattern does not converge, stage 0 from gait.fallback_pattern is tried with a third
-  // of its iterations and what is left of its time, and if that converges the plan continues
-  // from it (docs/formulation-srbd-phase.md, "Staged solve"). The result's problem then
-  // names the pattern it was planned from, so that solving it again gives the same plan.
-  if (zero && !zero->converged && zero->status != kStatusInterrupted &&
-      !SolverStopRequested() && !fallback_pattern.empty()) {
+  // With the step timing optimized, the gait is the solver's to change, but each foot keeps
+  // its phases in their order, and from a walk the solver has not been seen to make two
+  // feet swing together (the sweep's gap goals at x = 1.8 need a leap of the hind pair).
+  // When stage 0 from the pattern does not converge, stage 0 from gait.fallback_pattern is
+  // tried with a third of its iterations and what is left of its time, and if that
+  // converges the plan continues from it (docs/formulation-srbd-phase.md, "Staged solve").
+  // The result's problem then names the pattern it was planned from, so that solving it
+  // again gives the same plan. An interrupt that came after stage 0 returned counts as one
+  // during stage 0 (its iterate is written).
+  if (zero && SolverStopRequested()) {
+    zero->status = kStatusInterrupted;
+    zero->converged = false;
+  }
+  const double fallback_cpu =
+      zero ? p.solver.max_cpu_time / kStage0CpuShare - zero->cpu_time_s : 0.0;
+  if (zero && !zero->converged && zero->status != kStatusInterrupted && fallback_cpu >= 1.0 &&
+      !fallback_pattern.empty()) {
     Problem fallback = p;
     fallback.gait.pattern = fallback_pattern;
     fallback.gait.fallback_pattern = "none";
     fallback.gait.phases.clear();  // explicit phases are replaced by the named pattern
     const ContactSchedule fallback_schedule = ResolveSchedule(fallback);
     SolverOptions fallback_opt = Remaining(opt, p, *zero);
-    fallback_opt.max_cpu_time =
-        std::max(1.0, std::min(fallback_opt.max_cpu_time,
-                               p.solver.max_cpu_time / kStage0CpuShare - zero->cpu_time_s));
+    fallback_opt.max_cpu_time = fallback_cpu;  // the two stage 0s share max_cpu_time / 2
     std::optional<SolverResult> second =
         SolveOnSmoothedTerrain(fallback, *terrain, fallback_schedule, relaxed_options,
                                fallback_opt, progress, kStage0FallbackShare);
