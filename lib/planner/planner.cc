@@ -103,7 +103,6 @@ std::string ExplainStatus(const std::string& status) {
   if (status == "Invalid_Number_Detected")
     return "a cost, constraint or derivative evaluated to NaN or Inf";
   if (status == "Diverging_Iterates") return "the iterates diverged";
-  if (status == kStatusGivenUp) return "given up: not feasible by the planner's deadline";
   if (status == "Search_Direction_Becomes_Too_Small") return "no further progress possible";
   if (status == "Error_In_Step_Computation") return "the linear solver failed";
   if (status == "Not_Enough_Degrees_Of_Freedom") return "more equality constraints than variables";
@@ -305,12 +304,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // tried with a third of its iterations and what is left of its time, and if that
   // converges the plan continues from it (docs/formulation-srbd-phase.md, "Staged solve").
   // The result's problem then names the pattern it was planned from, so that solving it
-  // again gives the same plan. An interrupt that came after stage 0 returned counts as one
-  // during stage 0 (its iterate is written).
-  if (zero && SolverStopRequested()) {
-    zero->status = kStatusInterrupted;
-    zero->converged = false;
-  }
+  // again gives the same plan. (An interrupt that comes after stage 0 returned stops the
+  // fallback's solve at its first iteration, which is then handled as one during it.)
   const double fallback_cpu =
       zero ? p.solver.max_cpu_time / kStage0CpuShare - zero->cpu_time_s : 0.0;
   if (zero && !zero->converged && zero->status != kStatusInterrupted && fallback_cpu >= 1.0 &&
@@ -320,7 +315,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     fallback.gait.fallback_pattern = "none";
     fallback.gait.phases.clear();  // explicit phases are replaced by the named pattern
     const ContactSchedule fallback_schedule = ResolveSchedule(fallback);
-    SolverOptions fallback_opt = Remaining(opt, p, *zero);
+    SolverOptions fallback_opt = opt;
     fallback_opt.max_cpu_time = fallback_cpu;  // the two stage 0s share max_cpu_time / 2
     std::optional<SolverResult> second =
         SolveOnSmoothedTerrain(fallback, *terrain, fallback_schedule, relaxed_options,

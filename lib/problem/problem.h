@@ -181,7 +181,8 @@ void ResolveNominal(Problem& problem, const Terrain& terrain);
 ContactSchedule ResolveSchedule(const Problem& problem);
 
 /// The pattern gait.fallback_pattern names, "" for none. "auto" is a pattern that moves
-/// feet together, which optimized timing cannot make of a walk: "bound" for quadrupeds,
+/// feet together, which the solver was not seen to make of a walk by moving its switch
+/// times (docs/formulation-srbd-phase.md, "Staged solve"): "bound" for quadrupeds,
 /// "hop" for bipeds ("walk" if that is already the pattern); none for other robots, for a
 /// stand and for explicit phases.
 std::string ResolveFallbackPattern(const Problem& problem);
