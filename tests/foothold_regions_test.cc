@@ -107,7 +107,7 @@ TEST(EvenGroundBounds, KeepStanceFootholdsOnTheirTreads) {
   x[moved] = 0.995;
   x[moved + 2] = 0.0;
   const FootholdRegions regions = EvenGround(p, *terrain);
-  const std::vector<VariableBound> bounds = EvenGroundBounds(m, x, regions);
+  const std::vector<VariableBound> bounds = EvenGroundBounds(m, x, regions, false);
   EXPECT_EQ(static_cast<int>(bounds.size()), 2 * stances);
   bool found = false;
   for (const VariableBound& b : bounds) {
@@ -136,7 +136,89 @@ TEST(EvenGroundBounds, KeepStanceFootholdsOnTheirTreads) {
   const auto plane = MakeTerrain(flat.terrain);
   SrbdPhaseFormulation g(flat, *plane, flat.gait.phases, SrbdPhaseFormulation::Options{});
   EXPECT_TRUE(
-      EvenGroundBounds(g.model(), g.nlp().InitialGuess(), EvenGround(flat, *plane)).empty());
+      EvenGroundBounds(g.model(), g.nlp().InitialGuess(), EvenGround(flat, *plane), true).empty());
+}
+
+TEST(FootholdRegions, BestEvenIsTheUnblockedSampleOfLeastCost) {
+  const auto stairs = Shape(TerrainType::kStairs);
+  const FootholdRegions r = StairRegions(*stairs);
+  // At the drop at x = 2.4 (0.4 m to 0): the samples within 4 cm are blocked, so the best
+  // sample towards +x is the first one on the ground below, towards -x the last on the top.
+  // (Samples every 1 cm; the edge samples are 2.39 and 2.40, the blocked ones 2.35-2.44.)
+  const auto down = r.BestEven({2.396, 0.0}, 0.1, [](const Eigen::Vector3d& s) { return -s.x(); });
+  ASSERT_TRUE(down);
+  EXPECT_NEAR(down->x(), 2.5, 1e-9);  // the window's far side
+  EXPECT_DOUBLE_EQ(down->z(), 0.0);
+  const auto near = r.BestEven({2.396, 0.0}, 0.1, [](const Eigen::Vector3d& s) {
+    return std::abs(s.x() - 2.396) + std::abs(s.y()) + (s.z() > 0.2 ? 0.0 : 1.0);
+  });
+  ASSERT_TRUE(near);
+  EXPECT_NEAR(near->x(), 2.34, 1e-9);  // the top's last unblocked sample
+  EXPECT_DOUBLE_EQ(near->z(), 0.4);
+  // Nothing unblocked within 2 cm of the drop; outside the grid nothing either.
+  EXPECT_FALSE(r.BestEven({2.40, 0.0}, 0.02, [](const Eigen::Vector3d&) { return 0.0; }));
+  EXPECT_FALSE(r.BestEven({5.0, 0.0}, 0.1, [](const Eigen::Vector3d&) { return 0.0; }));
+}
+
+TEST(EvenGroundBounds, AFootholdBetweenTwoLevelsGoesToTheLevelItsBoxReaches) {
+  // A foothold of a stage-0 plan on the smoothed copy of the stairs' drop at x = 2.4, halfway
+  // down (z = 0.25): no even ground of its height lies within 10 cm. It is bounded to the
+  // level whose even ground lies in (or nearest to) its range-of-motion box, whichever side is
+  // nearer in xy: with the base held where the box's centre is on the ground below, below;
+  // with the box's centre on the top, the top.
+  // (Goal x = 2.0: the task's grid reaches past the drop.)
+  Problem p = testing::TestProblem("hyq", TerrainType::kStairs, 2.0, 2.0, "walk", 2, false);
+  const auto terrain = MakeTerrain(p.terrain);
+  SrbdPhaseFormulation f(p, *terrain, p.gait.phases, SrbdPhaseFormulation::Options{});
+  const SrbdModel& m = f.model();
+  const FootholdRegions regions = EvenGround(p, *terrain);
+  const int foot = 0;  // LF
+  const int k = m.IsStance(foot, 1) ? 1 : 2;
+  const int var = m.motion[foot].nodes()[m.StanceNode(foot, k)].pos_var;
+  const Eigen::Vector3d nominal = m.robot.feet[foot].nominal_B;
+  bool choose_level = true;
+  auto bound_x = [&](double centre_x, double centre_z) {
+    Eigen::VectorXd x = f.nlp().InitialGuess();
+    for (const auto& node : m.base_lin.nodes()) {
+      x.segment<3>(node.pos_var) = Eigen::Vector3d(centre_x, 0, centre_z) - nominal;
+      x.segment<3>(node.vel_var).setZero();
+    }
+    for (const auto& node : m.base_ang.nodes()) {
+      x.segment<3>(node.pos_var).setZero();
+      x.segment<3>(node.vel_var).setZero();
+    }
+    x.segment<3>(var) = Eigen::Vector3d(2.395, nominal.y(), 0.25);
+    for (const VariableBound& b : EvenGroundBounds(m, x, regions, choose_level))
+      if (b.var == var) return std::make_pair(b.lo, b.hi);
+    return std::make_pair(kInf, -kInf);
+  };
+  const auto below = bound_x(2.5, 0.0);
+  EXPECT_NEAR(below.first, 2.45, 0.006);  // the ground below, from 5 cm after the drop
+  EXPECT_GT(below.second, 2.6);
+  const auto top = bound_x(2.3, 0.4);
+  EXPECT_NEAR(top.second, 2.34, 0.006);   // the top, up to 6 cm before the drop
+  EXPECT_LT(top.first, 2.0);
+  // Without choose_level (a plan on the real terrain) the foothold is left free.
+  choose_level = false;
+  EXPECT_EQ(bound_x(2.5, 0.0).first, kInf);
+}
+
+TEST(PlaceMovedFootholdsOnTerrain, SetsTheHeightOfMovedFootholdsOnly) {
+  Problem p = testing::TestProblem("hyq", TerrainType::kStairs, 2.0, 1.2, "walk", 2, false);
+  const auto terrain = MakeTerrain(p.terrain);
+  SrbdPhaseFormulation f(p, *terrain, p.gait.phases, SrbdPhaseFormulation::Options{});
+  const SrbdModel& m = f.model();
+  const Eigen::VectorXd before = f.nlp().InitialGuess();
+  Eigen::VectorXd x = before;
+  const int k = m.IsStance(0, 1) ? 1 : 2;
+  const int moved = m.motion[0].nodes()[m.StanceNode(0, k)].pos_var;
+  const int kept = m.motion[1].nodes()[m.StanceNode(1, m.IsStance(1, 1) ? 1 : 2)].pos_var;
+  x[moved] = 1.2;  // onto the first tread (0.2 m)
+  x[moved + 2] = 0.13;
+  x[kept + 2] = 0.07;  // xy unchanged: its height is left as it is
+  PlaceMovedFootholdsOnTerrain(m, before, x);
+  EXPECT_DOUBLE_EQ(x[moved + 2], 0.2);
+  EXPECT_DOUBLE_EQ(x[kept + 2], 0.07);
 }
 
 }  // namespace

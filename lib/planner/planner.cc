@@ -340,9 +340,15 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // they stand on (EvenGroundBounds, below): on the smoothed copy a foothold can stand on
   // the ramp that replaces an edge, which on the real terrain is a riser or a rim (the
   // thesis' gap as a 5 m deep parabola: stage 1 then hit the CPU limit; 21 iterations with).
+  // A foothold halfway down such a ramp goes to the level its leg reaches, and onto the real
+  // terrain's height there (EvenGroundBounds' choose_level, PlaceMovedFootholdsOnTerrain).
   if (zero && zero->converged) {
-    ApplyBounds(relaxed.nlp(), EvenGroundBounds(relaxed.model(), zero->x, even_ground_regions));
+    ApplyBounds(relaxed.nlp(),
+                EvenGroundBounds(relaxed.model(), zero->x, even_ground_regions, true));
     relaxed.nlp().SetInitialGuess(zero->x);
+    Eigen::VectorXd start = relaxed.nlp().InitialGuess();
+    PlaceMovedFootholdsOnTerrain(relaxed.model(), zero->x, start);
+    relaxed.nlp().SetInitialGuess(start);
   }
   if (zero) opt = Remaining(opt, p, *zero);
   // An interrupt during stage 0 ends the solve there (reported as interrupted; the written
@@ -387,7 +393,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // footholds slid over the drop at x = 2.4 while the clearance rows lifted the swings, and
   // nothing on the flat tread tells them to come back.
   const std::vector<VariableBound> even_ground =
-      first.converged ? EvenGroundBounds(relaxed.model(), first.x, even_ground_regions)
+      first.converged ? EvenGroundBounds(relaxed.model(), first.x, even_ground_regions, false)
                       : std::vector<VariableBound>{};
   ApplyBounds(full.nlp(), even_ground);
   full.nlp().SetInitialGuess(first.x);

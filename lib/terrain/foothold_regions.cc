@@ -65,6 +65,26 @@ bool FootholdRegions::Blocked(const Eigen::Vector2d& q) const {
   return CountBlocked(i, i, j, j) > 0;
 }
 
+std::optional<Eigen::Vector3d> FootholdRegions::BestEven(
+    const Eigen::Vector2d& q, double search,
+    const std::function<double(const Eigen::Vector3d&)>& cost) const {
+  const int qi = static_cast<int>(std::lround((q.x() - origin_.x()) / res_));
+  const int qj = static_cast<int>(std::lround((q.y() - origin_.y()) / res_));
+  if (qi < 0 || qj < 0 || qi >= nx_ || qj >= ny_) return std::nullopt;
+  const int n = static_cast<int>(std::ceil(search / res_));
+  std::optional<Eigen::Vector3d> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int j = std::max(0, qj - n); j <= std::min(ny_ - 1, qj + n); ++j)
+    for (int i = std::max(0, qi - n); i <= std::min(nx_ - 1, qi + n); ++i) {
+      if (CountBlocked(i, i, j, j) > 0) continue;
+      const Eigen::Vector3d s(origin_.x() + i * res_, origin_.y() + j * res_,
+                              h_[static_cast<size_t>(j) * nx_ + i]);
+      const double c = cost(s);
+      if (c < best_cost) best_cost = c, best = s;
+    }
+  return best;
+}
+
 std::optional<FootholdRegions::Box> FootholdRegions::Around(const Eigen::Vector2d& q,
                                                             double level, double reach,
                                                             double search,

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -39,6 +40,14 @@ class FootholdRegions {
   /// across the edge); nullopt if there is none, or q lies outside the grid.
   std::optional<Box> Around(const Eigen::Vector2d& q, double level, double reach, double search,
                             double height_tol) const;
+
+  /// The unblocked sample within `search` [m] of q (square window) that minimises
+  /// cost(sample), the sample as (x, y, terrain height); nullopt if there is none or q lies
+  /// outside the grid. For a foothold next to an edge with no even ground of its own height
+  /// nearby (Around's height_tol), where the level to go to must be chosen by other means.
+  std::optional<Eigen::Vector3d> BestEven(
+      const Eigen::Vector2d& q, double search,
+      const std::function<double(const Eigen::Vector3d&)>& cost) const;
 
   /// Whether the sample nearest to q is blocked (outside the grid: false).
   bool Blocked(const Eigen::Vector2d& q) const;

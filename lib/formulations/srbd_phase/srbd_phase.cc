@@ -164,19 +164,55 @@ FootholdRegions EvenGround(const Problem& problem, const Terrain& terrain) {
   return FootholdRegions(terrain, box.lo, box.hi, box.resolution, kEdgeSlope, kEdgeMargin);
 }
 
+namespace {
+
+/// How far [m] foot position p lies outside foot i's range-of-motion box in plan x at the
+/// start, middle and end of [t0, t1] (the sum over the three times and the box axes).
+double StanceBoxExcess(const SrbdModel& m, const Eigen::VectorXd& x, int i, double t0,
+                       double t1, const Vec3& p) {
+  const FootModel& foot = m.robot.feet[i];
+  PhaseSpline::Eval lin = m.base_lin.MakeEval(), ang = m.base_ang.MakeEval();
+  double excess = 0;
+  for (const double t : {t0, 0.5 * (t0 + t1), t1}) {
+    m.base_lin.Evaluate(x, t, lin);
+    m.base_ang.Evaluate(x, t, ang);
+    const Vec3 p_B = EulerZyx(ang.value[0]).R.transpose() * (p - lin.value[0]);
+    excess += ((p_B - foot.nominal_B).cwiseAbs() - foot.range_of_motion).cwiseMax(0.0).sum();
+  }
+  return excess;
+}
+
+}  // namespace
+
 std::vector<VariableBound> EvenGroundBounds(const SrbdModel& m, const Eigen::VectorXd& x,
-                                            const FootholdRegions& ground) {
+                                            const FootholdRegions& ground, bool choose_level) {
   constexpr double kRegionReach = 1.0;   // [m] a region side farther than this is left open
   constexpr double kRegionSearch = 0.1;  // [m] how far a foothold at an edge may be moved
   constexpr double kLevelTol = 0.05;     // [m] ... to ground of its own height
+  // [-] Weight of a range-of-motion excess against the distance moved, choosing the level of
+  // a foothold that has none of its own nearby: the box decides, the distance breaks ties.
+  constexpr double kExcessWeight = 10.0;
   std::vector<VariableBound> bounds;
   if (!ground.has_edges()) return bounds;
-  for (int i = 0; i < m.num_feet(); ++i)
-    for (int k = 1; k < m.motion[i].num_phases(); ++k) {
+  std::vector<double> durations;
+  for (int i = 0; i < m.num_feet(); ++i) {
+    m.motion[i].Durations(x, durations);
+    double start = durations[0];
+    for (int k = 1; k < m.motion[i].num_phases(); start += durations[k], ++k) {
       if (!m.IsStance(i, k)) continue;
       const int var = m.motion[i].nodes()[m.StanceNode(i, k)].pos_var;
       const Eigen::Vector2d q = x.segment<2>(var);
       auto r = ground.Around(q, x[var + 2], kRegionReach, kRegionSearch, kLevelTol);
+      if (!r && choose_level && ground.Blocked(q)) {
+        // Between two levels (a foothold of stage 0's plan on the smoothed copy of a riser
+        // or a drop): the even ground nearby on the level the leg reaches best.
+        const double t0 = start, t1 = start + durations[k];
+        const auto best = ground.BestEven(q, kRegionSearch, [&](const Vec3& s) {
+          return kExcessWeight * StanceBoxExcess(m, x, i, t0, t1, s) +
+                 (s.head<2>() - q).norm();
+        });
+        if (best) r = ground.Around(best->head<2>(), best->z(), kRegionReach, 0.0, kLevelTol);
+      }
       if (!r) continue;
       if (!ground.Blocked(q)) {  // on even ground: the region holds q itself
         r->lo = r->lo.cwiseMin(q);
@@ -184,7 +220,19 @@ std::vector<VariableBound> EvenGroundBounds(const SrbdModel& m, const Eigen::Vec
       }
       for (int d = 0; d < 2; ++d) bounds.push_back({var + d, r->lo[d], r->hi[d]});
     }
+  }
   return bounds;
+}
+
+void PlaceMovedFootholdsOnTerrain(const SrbdModel& m, const Eigen::VectorXd& before,
+                                  Eigen::VectorXd& x) {
+  for (int i = 0; i < m.num_feet(); ++i)
+    for (int k = 1; k < m.motion[i].num_phases(); ++k) {
+      if (!m.IsStance(i, k)) continue;
+      const int var = m.motion[i].nodes()[m.StanceNode(i, k)].pos_var;
+      if (x.segment<2>(var) != before.segment<2>(var))
+        x[var + 2] = m.terrain.Height(x[var], x[var + 1]);
+    }
 }
 
 SrbdPhaseFormulation::SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,

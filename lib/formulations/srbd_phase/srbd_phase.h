@@ -32,12 +32,22 @@ FootholdRegions EvenGround(const Problem& problem, const Terrain& terrain);
 /// Bounds that keep every stance foothold of plan x (but the initial ones, which are fixed)
 /// on the even ground it stands on: its rectangle of `ground` (FootholdRegions::Around). A
 /// foothold closer than the margin to an edge is moved to the nearest even ground within
-/// 10 cm on its own level (within 5 cm of its height), never across the edge. The stance row
-/// p_z = h(p_xy) has no gradient on a tread or a block top, so a foothold that slides over
-/// an edge is not told to come back, and one right at a riser leaves the swing no room to
-/// clear it. Empty on terrain without edges.
+/// 10 cm on its own level (within 5 cm of its height), never across the edge. With
+/// `choose_level` (x is a plan on the smoothed copy of the terrain, stage 0's), a foothold
+/// that has no ground of its own level there (on the copy of a riser, between the treads) is
+/// moved to the even ground within 10 cm that lies least outside its range-of-motion box
+/// (x's base at the start, middle and end of the stance), the nearest of those; without, it
+/// is left free (on the real terrain, a foothold on a steep flank next to a rim stands where
+/// stage 1 put it). The stance row p_z = h(p_xy) has no gradient on a tread or a block top,
+/// so a foothold that slides over an edge is not told to come back, and one right at a riser
+/// leaves the swing no room to clear it. Empty on terrain without edges.
 std::vector<VariableBound> EvenGroundBounds(const SrbdModel& model, const Eigen::VectorXd& x,
-                                            const FootholdRegions& ground);
+                                            const FootholdRegions& ground, bool choose_level);
+
+/// Sets the height of every stance foothold (but the initial ones) whose xy differs between
+/// `before` and x (moved by EvenGroundBounds' bounds) to the model's terrain height there.
+void PlaceMovedFootholdsOnTerrain(const SrbdModel& model, const Eigen::VectorXd& before,
+                                  Eigen::VectorXd& x);
 
 /// The srbd_phase formulation (thesis ch. 5): builds the NLP for a resolved problem
 /// (nominal values already replaced, see ResolveNominal) and turns a solution back into a
