@@ -4,12 +4,16 @@ y in {-0.2, 0, 0.2}, default settings otherwise.
 
 Usage: tests/bench/sweep.py [--cli build/towr-cli] [--jobs 2] [--out DIR] [--save FILE.md]
                             [--terrains flat,block,...] [--x 1.5,1.8,...] [--y -0.2,0,0.2]
+                            [--robot anymal|hyq|biped|monoped] [--duration T]
 Writes one problem file per (terrain, x, y) into DIR/problems/ (each includes the public
 problems/anymal_<terrain>.yaml task with its name and goal replaced), solves them with
 `towr-cli batch -j N` and prints a Markdown table: per terrain, how many goals converged and
 passed the independent check (with the median and largest solve time of those), how many the
 planner refused before solving (no base height lets the feet stand at the goal; exit 2), and
-which failed. Takes minutes to an hour (a failing solve
+which failed, then one row per goal (status, iterations, solve time) for comparing two builds.
+`--robot` plans the same tasks for another robot preset (the monoped with its `hop`, the
+only moving pattern it has), `--duration` with another horizon, to check the planner beyond
+the robot and timing the public problems were written for. Takes minutes to an hour (a failing solve
 uses its whole solver.max_cpu_time); never use this in ctest.
 """
 import argparse
@@ -47,6 +51,8 @@ def main():
     ap.add_argument("--terrains", default=",".join(TERRAIN_PROBLEMS))
     ap.add_argument("--x", default="1.5,1.8,2.1,2.4")
     ap.add_argument("--y", default="-0.2,0,0.2")
+    ap.add_argument("--robot", help="robot preset instead of the problems' anymal")
+    ap.add_argument("--duration", type=float, help="horizon T [s] instead of the problems'")
     args = ap.parse_args()
 
     terrains = [t for t in args.terrains.split(",") if t]
@@ -60,9 +66,17 @@ def main():
     for t in terrains:
         base = os.path.join(ROOT, "problems", TERRAIN_PROBLEMS[t] + ".yaml")
         task = yaml.safe_load(open(base))
+        if args.robot:
+            task["robot"] = args.robot
+            if args.robot == "monoped":
+                task["gait"]["pattern"] = "hop"
+        if args.duration:
+            task["duration"] = args.duration
         for x in xs:
             for y in ys:
                 name = f"sweep_{t}_x{x:g}_y{y:g}".replace("-", "m").replace(".", "p")
+                if args.robot:
+                    name = name.replace("sweep_", f"sweep_{args.robot}_", 1)
                 task["name"] = name
                 task["goal"] = {"base": {"pos": [x, y, "nominal"]}}
                 path = os.path.join(problem_dir, name + ".yaml")
@@ -101,6 +115,11 @@ def main():
         all_times += times
         out.append(f"| {t} | {len(mine)} | {ok} | {refused} | {spread(times)} | {'; '.join(failed) or '-'} |")
     out.append(f"| all | {len(files)} | {total_ok} | {total_refused} | {spread(all_times)} | |")
+    out += ["", "| goal | status | verify | iterations | solve [s] |", "|---|---|---|---|---|"]
+    for (t, x, y, name, _) in files:
+        r = rows.get(name, {})
+        out.append(f"| {t} ({x:g}, {y:g}) | {r.get('status', 'missing')} | {r.get('verify', '-')} "
+                   f"| {r.get('iterations', '-')} | {r.get('solve_time_s', '-')} |")
     table = "\n".join(out)
     print(table)
     if args.save:
