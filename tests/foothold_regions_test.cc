@@ -1,9 +1,13 @@
 // FootholdRegions (even ground next to edges) and EvenGroundBounds, the bounds that keep the
-// stance footholds of the planner's stage-1 plan on their treads in the later stages.
+// stance footholds of the planner's stage-0 and stage-1 plans on their treads in the later
+// stages.
 #include "terrain/foothold_regions.h"
 
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
 
@@ -164,8 +168,8 @@ TEST(EvenGroundBounds, AFootholdBetweenTwoLevelsGoesToTheLevelItsBoxReaches) {
   // A foothold of a stage-0 plan on the smoothed copy of the stairs' drop at x = 2.4, halfway
   // down (z = 0.25): no even ground of its height lies within 10 cm. It is bounded to the
   // level whose even ground lies in (or nearest to) its range-of-motion box, whichever side is
-  // nearer in xy: with the base held where the box's centre is on the ground below, below;
-  // with the box's centre on the top, the top.
+  // nearer in xy: with the base holding the box's centre on the ground below during the
+  // stance, below; with it on the top, the top.
   // (Goal x = 2.0: the task's grid reaches past the drop.)
   Problem p = testing::TestProblem("hyq", TerrainType::kStairs, 2.0, 2.0, "walk", 2, false);
   const auto terrain = MakeTerrain(p.terrain);
@@ -176,31 +180,47 @@ TEST(EvenGroundBounds, AFootholdBetweenTwoLevelsGoesToTheLevelItsBoxReaches) {
   const int k = m.IsStance(foot, 1) ? 1 : 2;
   const int var = m.motion[foot].nodes()[m.StanceNode(foot, k)].pos_var;
   const Eigen::Vector3d nominal = m.robot.feet[foot].nominal_B;
+  // The stance's time window in the guess's (fixed) schedule.
+  std::vector<double> d;
+  m.motion[foot].Durations(f.nlp().InitialGuess(), d);
+  double t0 = 0;
+  for (int j = 0; j < k; ++j) t0 += d[j];
+  const double t1 = t0 + d[k];
+  // The base is yawed (so that R and its transpose differ) and holds the box's centre at
+  // `centre` during the stance, at `elsewhere` outside it (so that the stance's times count).
+  constexpr double kYaw = 0.6;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(kYaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   bool choose_level = true;
-  auto bound_x = [&](double centre_x, double centre_z) {
+  auto bound_x = [&](const Eigen::Vector3d& centre, const Eigen::Vector3d& elsewhere) {
     Eigen::VectorXd x = f.nlp().InitialGuess();
-    for (const auto& node : m.base_lin.nodes()) {
-      x.segment<3>(node.pos_var) = Eigen::Vector3d(centre_x, 0, centre_z) - nominal;
-      x.segment<3>(node.vel_var).setZero();
+    const int nn = m.base_lin.num_nodes();
+    for (int n = 0; n < nn; ++n) {
+      const double t = m.horizon * n / (nn - 1);
+      const bool during = t >= t0 - 1e-9 && t <= t1 + 1e-9;
+      x.segment<3>(m.base_lin.nodes()[n].pos_var) = (during ? centre : elsewhere) - R * nominal;
+      x.segment<3>(m.base_lin.nodes()[n].vel_var).setZero();
     }
     for (const auto& node : m.base_ang.nodes()) {
-      x.segment<3>(node.pos_var).setZero();
+      x.segment<3>(node.pos_var) = Eigen::Vector3d(0, 0, kYaw);
       x.segment<3>(node.vel_var).setZero();
     }
-    x.segment<3>(var) = Eigen::Vector3d(2.395, nominal.y(), 0.25);
+    x.segment<3>(var) = Eigen::Vector3d(2.395, centre.y(), 0.25);
     for (const VariableBound& b : EvenGroundBounds(m, x, regions, choose_level))
       if (b.var == var) return std::make_pair(b.lo, b.hi);
     return std::make_pair(kInf, -kInf);
   };
-  const auto below = bound_x(2.5, 0.0);
+  const Eigen::Vector3d low(2.5, 0.1, 0.0), high(2.3, 0.1, 0.4);
+  ASSERT_GT(t1 - t0, 0.1);
+  ASSERT_TRUE(t0 > 0.05 || t1 < m.horizon - 0.05);  // the stance is not the whole horizon
+  const auto below = bound_x(low, high);
   EXPECT_NEAR(below.first, 2.45, 0.006);  // the ground below, from 5 cm after the drop
   EXPECT_GT(below.second, 2.6);
-  const auto top = bound_x(2.3, 0.4);
+  const auto top = bound_x(high, low);
   EXPECT_NEAR(top.second, 2.34, 0.006);   // the top, up to 6 cm before the drop
   EXPECT_LT(top.first, 2.0);
   // Without choose_level (a plan on the real terrain) the foothold is left free.
   choose_level = false;
-  EXPECT_EQ(bound_x(2.5, 0.0).first, kInf);
+  EXPECT_EQ(bound_x(low, high).first, kInf);
 }
 
 TEST(PlaceMovedFootholdsOnTerrain, SetsTheHeightOfMovedFootholdsOnly) {

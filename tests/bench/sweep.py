@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Reliability sweep (issue 6): ANYmal on each terrain, goals x in {1.5, 1.8, 2.1, 2.4} and
-y in {-0.2, 0, 0.2}, default settings otherwise.
+"""Reliability sweep (issue 6): ANYmal (or another robot, --robot) on each terrain, goals x in
+{1.5, 1.8, 2.1, 2.4} and y in {-0.2, 0, 0.2}, default settings otherwise.
 
 Usage: tests/bench/sweep.py [--cli build/towr-cli] [--jobs 2] [--out DIR] [--save FILE.md]
                             [--terrains flat,block,...] [--x 1.5,1.8,...] [--y -0.2,0,0.2]
@@ -54,6 +54,8 @@ def main():
     ap.add_argument("--robot", help="robot preset instead of the problems' anymal")
     ap.add_argument("--duration", type=float, help="horizon T [s] instead of the problems'")
     args = ap.parse_args()
+    if args.duration is not None and not args.duration > 0:
+        sys.exit(f"error: --duration must be > 0, got {args.duration}")
 
     terrains = [t for t in args.terrains.split(",") if t]
     for t in terrains:
@@ -70,7 +72,7 @@ def main():
             task["robot"] = args.robot
             if args.robot == "monoped":
                 task["gait"]["pattern"] = "hop"
-        if args.duration:
+        if args.duration is not None:
             task["duration"] = args.duration
         for x in xs:
             for y in ys:
