@@ -58,19 +58,22 @@ int FootholdRegions::CountBlocked(int i0, int i1, int j0, int j1) const {
                 std::min(ny_ - 1, j1));
 }
 
+bool FootholdRegions::NearestSample(const Eigen::Vector2d& q, int& i, int& j) const {
+  i = static_cast<int>(std::lround((q.x() - origin_.x()) / res_));
+  j = static_cast<int>(std::lround((q.y() - origin_.y()) / res_));
+  return i >= 0 && j >= 0 && i < nx_ && j < ny_;
+}
+
 bool FootholdRegions::Blocked(const Eigen::Vector2d& q) const {
-  const int i = static_cast<int>(std::lround((q.x() - origin_.x()) / res_));
-  const int j = static_cast<int>(std::lround((q.y() - origin_.y()) / res_));
-  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return false;
-  return CountBlocked(i, i, j, j) > 0;
+  int i, j;
+  return NearestSample(q, i, j) && CountBlocked(i, i, j, j) > 0;
 }
 
 std::optional<Eigen::Vector3d> FootholdRegions::BestEven(
     const Eigen::Vector2d& q, double search,
     const std::function<double(const Eigen::Vector3d&)>& cost) const {
-  const int qi = static_cast<int>(std::lround((q.x() - origin_.x()) / res_));
-  const int qj = static_cast<int>(std::lround((q.y() - origin_.y()) / res_));
-  if (qi < 0 || qj < 0 || qi >= nx_ || qj >= ny_) return std::nullopt;
+  int qi, qj;
+  if (!NearestSample(q, qi, qj)) return std::nullopt;
   const int n = static_cast<int>(std::ceil(search / res_));
   std::optional<Eigen::Vector3d> best;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -89,9 +92,8 @@ std::optional<FootholdRegions::Box> FootholdRegions::Around(const Eigen::Vector2
                                                             double level, double reach,
                                                             double search,
                                                             double height_tol) const {
-  const int qi = static_cast<int>(std::lround((q.x() - origin_.x()) / res_));
-  const int qj = static_cast<int>(std::lround((q.y() - origin_.y()) / res_));
-  if (qi < 0 || qj < 0 || qi >= nx_ || qj >= ny_) return std::nullopt;
+  int qi, qj;
+  if (!NearestSample(q, qi, qj)) return std::nullopt;
   // Start sample: q, or the nearest unblocked sample within `search` (ring by ring) on the
   // foot's level.
   int si = -1, sj = -1;

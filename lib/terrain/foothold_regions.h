@@ -53,6 +53,8 @@ class FootholdRegions {
   bool Blocked(const Eigen::Vector2d& q) const;
 
  private:
+  /// Indices of the sample nearest to q; false if q lies outside the grid.
+  bool NearestSample(const Eigen::Vector2d& q, int& i, int& j) const;
   /// Number of blocked samples in [i0, i1] x [j0, j1] (inclusive, clipped to the grid).
   int CountBlocked(int i0, int i1, int j0, int j1) const;
 

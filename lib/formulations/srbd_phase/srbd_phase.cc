@@ -166,17 +166,31 @@ FootholdRegions EvenGround(const Problem& problem, const Terrain& terrain) {
 
 namespace {
 
-/// How far [m] foot position p lies outside foot i's range-of-motion box in plan x at the
-/// start, middle and end of [t0, t1] (the sum over the three times and the box axes).
-double StanceBoxExcess(const SrbdModel& m, const Eigen::VectorXd& x, int i, double t0,
-                       double t1, const Vec3& p) {
-  const FootModel& foot = m.robot.feet[i];
+/// The base of plan x at the start, middle and end of [t0, t1]: position and w_R_b.
+struct StanceBase {
+  Vec3 r[3];
+  Eigen::Matrix3d R[3];
+};
+StanceBase BaseOverStance(const SrbdModel& m, const Eigen::VectorXd& x, double t0, double t1) {
+  StanceBase b;
   PhaseSpline::Eval lin = m.base_lin.MakeEval(), ang = m.base_ang.MakeEval();
+  const double times[3] = {t0, 0.5 * (t0 + t1), t1};
+  for (int s = 0; s < 3; ++s) {
+    m.base_lin.Evaluate(x, times[s], lin);
+    m.base_ang.Evaluate(x, times[s], ang);
+    b.r[s] = lin.value[0];
+    b.R[s] = EulerZyx(ang.value[0]).R;
+  }
+  return b;
+}
+
+/// How far [m] foot position p lies outside the foot's range-of-motion box with the base at
+/// the three instants of `b` (the sum over them and the box axes; the box as in the
+/// range_of_motion rows: |w_R_b^T (p - r) - nominal_B| <= range_of_motion).
+double BoxExcess(const FootModel& foot, const StanceBase& b, const Vec3& p) {
   double excess = 0;
-  for (const double t : {t0, 0.5 * (t0 + t1), t1}) {
-    m.base_lin.Evaluate(x, t, lin);
-    m.base_ang.Evaluate(x, t, ang);
-    const Vec3 p_B = EulerZyx(ang.value[0]).R.transpose() * (p - lin.value[0]);
+  for (int s = 0; s < 3; ++s) {
+    const Vec3 p_B = b.R[s].transpose() * (p - b.r[s]);
     excess += ((p_B - foot.nominal_B).cwiseAbs() - foot.range_of_motion).cwiseMax(0.0).sum();
   }
   return excess;
@@ -206,10 +220,9 @@ std::vector<VariableBound> EvenGroundBounds(const SrbdModel& m, const Eigen::Vec
       if (!r && choose_level && ground.Blocked(q)) {
         // Between two levels (a foothold of stage 0's plan on the smoothed copy of a riser
         // or a drop): the even ground nearby on the level the leg reaches best.
-        const double t0 = start, t1 = start + durations[k];
+        const StanceBase base = BaseOverStance(m, x, start, start + durations[k]);
         const auto best = ground.BestEven(q, kRegionSearch, [&](const Vec3& s) {
-          return kExcessWeight * StanceBoxExcess(m, x, i, t0, t1, s) +
-                 (s.head<2>() - q).norm();
+          return kExcessWeight * BoxExcess(m.robot.feet[i], base, s) + (s.head<2>() - q).norm();
         });
         if (best) r = ground.Around(best->head<2>(), best->z(), kRegionReach, 0.0, kLevelTol);
       }
