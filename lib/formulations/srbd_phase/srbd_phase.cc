@@ -15,12 +15,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using Vec3 = Eigen::Vector3d;
 
 /// Initial guess for the base pose at time t. The xy position and the yaw follow the straight
-/// line from start to goal. Under each nominal foot position the ground level is estimated as
-/// the highest terrain point in 80 % of the foot's range-of-motion box, not lower than the
-/// ground of the straight line (so pits and gaps are crossed at the surrounding level); the
-/// base stands the nominal height above the mean of these levels and is pitched and rolled
-/// like the plane through them (feet in front higher: nose up). Start and goal poses are met
-/// exactly by blending the differences in linearly.
+/// line from start to goal, at the progress BaseProgress gives for t. Under each nominal foot
+/// position the ground level is estimated as the highest terrain point in 80 % of the foot's
+/// range-of-motion box, not lower than the ground of the straight line (so pits and gaps are
+/// crossed at the surrounding level); the base stands the nominal height above the mean of
+/// these levels and is pitched and rolled like the plane through them (feet in front higher:
+/// nose up). Start and goal poses are met exactly by blending the differences in linearly.
 struct BasePose {
   Vec3 pos, rpy;
 };
@@ -69,8 +69,70 @@ BasePose TerrainPose(const Problem& p, const Terrain& terrain, double s) {
   return pose;
 }
 
-BasePose BasePoseGuess(const Problem& p, const Terrain& terrain, double t) {
-  const double s = std::clamp(t / p.duration, 0.0, 1.0);
+/// Progress s(t) in [0, 1] of the base guess along the line from start to goal: the mean
+/// over the feet of each foot's own progress (0 at t = 0 and 1 at the end, constant in its
+/// stances; each swing advances it by the same amount, linearly in time), averaged over a
+/// window of kProgressSmoothing either side. The base then stands while all feet stand and
+/// moves with the feet, instead of at the mean speed from t = 0 (which starts and stops with
+/// a velocity jump and leaves the base far ahead of the feet during the first stand). A foot
+/// without a swing progresses linearly in time.
+class BaseProgress {
+ public:
+  BaseProgress(const ContactSchedule& schedule, double T) : T_(T) {
+    constexpr double kDt = 0.001;
+    constexpr double kProgressSmoothing = 0.1;  // [s]
+    const int n = std::max(2, static_cast<int>(std::ceil(T / kDt)) + 1);
+    dt_ = T / (n - 1);
+    std::vector<double> raw(n, 0.0);
+    for (const FootPhases& f : schedule) {
+      int swings = 0;
+      for (size_t k = 0; k < f.durations.size(); ++k) swings += f.IsStance(k) ? 0 : 1;
+      for (int j = 0; j < n; ++j) {
+        const double t = j * dt_;
+        if (swings == 0) {
+          raw[j] += t / T;
+          continue;
+        }
+        double start = 0, done = 0;
+        for (size_t k = 0; k < f.durations.size(); ++k) {
+          const double d = f.durations[k];
+          if (t < start + d || k + 1 == f.durations.size()) {
+            if (!f.IsStance(k)) done += d > 0 ? std::clamp((t - start) / d, 0.0, 1.0) : 1.0;
+            break;
+          }
+          if (!f.IsStance(k)) done += 1;
+          start += d;
+        }
+        raw[j] += done / swings;
+      }
+    }
+    for (double& r : raw) r /= std::max<size_t>(1, schedule.size());
+    const int w = static_cast<int>(std::round(kProgressSmoothing / dt_));
+    s_.resize(n);
+    for (int j = 0; j < n; ++j) {
+      double sum = 0;
+      for (int i = j - w; i <= j + w; ++i) sum += raw[std::clamp(i, 0, n - 1)];
+      s_[j] = sum / (2 * w + 1);
+    }
+    const double s0 = s_.front(), s1 = s_.back();
+    for (double& v : s_) v = s1 - s0 > 1e-9 ? (v - s0) / (s1 - s0) : 0.0;
+    if (!(s1 - s0 > 1e-9))
+      for (int j = 0; j < n; ++j) s_[j] = static_cast<double>(j) / (n - 1);
+  }
+  double operator()(double t) const {
+    const double u = std::clamp(t, 0.0, T_) / dt_;
+    const int j = std::min(static_cast<int>(u), static_cast<int>(s_.size()) - 2);
+    return s_[j] + (u - j) * (s_[j + 1] - s_[j]);
+  }
+
+ private:
+  double T_, dt_;
+  std::vector<double> s_;
+};
+
+BasePose BasePoseGuess(const Problem& p, const Terrain& terrain, const BaseProgress& progress,
+                       double t) {
+  const double s = progress(t);
   const BasePose start = TerrainPose(p, terrain, 0), end = TerrainPose(p, terrain, 1);
   BasePose pose = TerrainPose(p, terrain, s);
   pose.pos.z() += (1 - s) * (p.initial.base.pos.z() - start.pos.z()) +
@@ -84,8 +146,9 @@ BasePose BasePoseGuess(const Problem& p, const Terrain& terrain, double t) {
 /// is acceptable) whose terrain height is closest to
 /// the nominal foot height, on locally even ground (no edges, gentle slope), preferring the
 /// nominal position. Keeps the first guess out of gaps and off step edges.
-Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, int foot, double t) {
-  const BasePose pose = BasePoseGuess(p, terrain, t);
+Vec3 NominalFoothold(const Problem& p, const Terrain& terrain, const BaseProgress& progress,
+                     int foot, double t) {
+  const BasePose pose = BasePoseGuess(p, terrain, progress, t);
   const Vec3& r = pose.pos;
   const double yaw = pose.rpy.z();
   const FootModel& fm = p.robot.feet[foot];
@@ -280,6 +343,7 @@ void SrbdPhaseFormulation::AddVariables() {
   const Problem& p = problem_;
   SrbdModel& m = *model_;
   const double T = p.duration;
+  const BaseProgress progress(m.schedule, T);
 
   // Base linear and angular node splines (position and derivative per node).
   auto add_base = [&](PhaseSpline& spline, const std::string& name, bool angular) {
@@ -293,7 +357,7 @@ void SrbdPhaseFormulation::AddVariables() {
     for (int n = 0; n < nn; ++n) {
       const double t = n * dt;
       auto guess = [&](double tt) {
-        const BasePose b = BasePoseGuess(p, terrain_, tt);
+        const BasePose b = BasePoseGuess(p, terrain_, progress, tt);
         return angular ? b.rpy : b.pos;
       };
       const Vec3 pos = guess(t);
@@ -378,7 +442,7 @@ void SrbdPhaseFormulation::AddVariables() {
       if (!mot.phases()[k].constant) continue;
       const int n = m.StanceNode(i, k);
       const double tc = 0.5 * (start[k] + start[k + 1]);
-      node_pos[n] = (k == 0) ? p.initial.feet[i] : NominalFoothold(p, terrain_, i, tc);
+      node_pos[n] = (k == 0) ? p.initial.feet[i] : NominalFoothold(p, terrain_, progress, i, tc);
       node_set[n] = true;
     }
     if (!node_set[0]) {  // starts in swing
@@ -387,7 +451,7 @@ void SrbdPhaseFormulation::AddVariables() {
     }
     const int last_node = mot.num_nodes() - 1;
     if (!node_set[last_node]) {
-      node_pos[last_node] = NominalFoothold(p, terrain_, i, T);
+      node_pos[last_node] = NominalFoothold(p, terrain_, progress, i, T);
       node_set[last_node] = true;
     }
     // Inner swing nodes: on the line between the neighbouring set nodes, lifted above the
