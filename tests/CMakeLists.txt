@@ -61,15 +61,17 @@ add_test(NAME e2e_reproducible_hyq_walk_flat
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.cmake)
 set_tests_properties(e2e_reproducible_hyq_walk_flat PROPERTIES TIMEOUT 300)
 
-# biped_chimney_lr's stage 0 from the walk is given up at iteration 150 (half of stage 0's
-# 300); it is planned from the hop (gait.fallback_pattern auto). One OpenBLAS kernel pinned,
-# as for the goldens: the test is about which stages run, not about the CPU's kernel.
-add_test(NAME e2e_reproducible_biped_chimney_lr
+# ANYmal across a 0.7 m gap (tests/data/anymal_gap_wide.yaml): stage 0 from the walk is
+# given up at iteration 150 (half of stage 0's 300); it is planned from the bound
+# (gait.fallback_pattern auto). One OpenBLAS kernel pinned, as for the goldens: the test is
+# about which stages run, not about the CPU's kernel. (Until session 12 this was
+# biped_chimney_lr, whose walk stage 0 converges since the base guess moves with the feet.)
+add_test(NAME e2e_reproducible_anymal_gap_wide
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/biped_chimney_lr.yaml -DFALLBACK=hop
-                 -DSKIPPED=150 -DOUT=${CMAKE_BINARY_DIR}/e2e/reproducible_biped_chimney_lr
+                 -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/anymal_gap_wide.yaml -DFALLBACK=bound
+                 -DSKIPPED=150 -DOUT=${CMAKE_BINARY_DIR}/e2e/reproducible_anymal_gap_wide
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_fallback.cmake)
-set_tests_properties(e2e_reproducible_biped_chimney_lr PROPERTIES TIMEOUT 600
+set_tests_properties(e2e_reproducible_anymal_gap_wide PROPERTIES TIMEOUT 600
                      ENVIRONMENT OPENBLAS_CORETYPE=Nehalem)
 
 # Batch and golden files (docs/batch-and-golden.md). The goldens are made and compared with

@@ -32,11 +32,11 @@ double LargestSwitchMove(const PlanResult& r) {
 // Stage 2 and the check rounds centre each switch time's window on where stage 1 put it
 // (docs/formulation-srbd-phase.md, "Staged solve"): a switch may end up to twice
 // gait.switch_time_window from the initial gait. On the gait's own windows none could be
-// more than one window away. anymal_gap with a 0.1 s window (session 11: 58 iterations; its
-// largest move is 0.113 s) shows the difference; with the later stages built on the initial
-// schedule this fails.
+// more than one window away. anymal_gap with a 0.05 s window (session 13: 47 iterations; its
+// largest move is 0.062 s; with 0.1 s it now moves 0.069 s at most) shows the difference;
+// with the later stages built on the initial schedule this fails.
 TEST(PlanSrbdPhase, LaterStagesCentreTheSwitchWindowsOnStageOnesTiming) {
-  const double window = 0.1;
+  const double window = 0.05;
   const Problem p = LoadProblem(kProblems + "anymal_gap.yaml",
                                 {"gait.switch_time_window=" + std::to_string(window)});
   const PlanResult r = Plan(p);

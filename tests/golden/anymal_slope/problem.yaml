@@ -38,6 +38,7 @@ gait:
   optimize_timing: false
   phase_duration_bounds: [0.1, 2]
   switch_time_window: 0.5
+  fallback_pattern: auto
 discretization:
   base_poly_duration: 0.025
   dt_dynamics: 0.025
