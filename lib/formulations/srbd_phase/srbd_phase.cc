@@ -72,7 +72,8 @@ BasePose TerrainPose(const Problem& p, const Terrain& terrain, double s) {
 /// Progress s(t) in [0, 1] of the base guess along the line from start to goal: the mean
 /// over the feet of each foot's own progress (0 at t = 0 and 1 at the end, constant in its
 /// stances; each swing advances it by the same amount, linearly in time), averaged over a
-/// window of kProgressSmoothing either side. The base then stands while all feet stand and
+/// window of kProgressSmoothing either side (the values at 0 and T repeated beyond them) and
+/// scaled to run from exactly 0 to 1. The base then stands while all feet stand and
 /// moves with the feet, instead of at the mean speed from t = 0 (which starts and stops with
 /// a velocity jump and leaves the base far ahead of the feet during the first stand). A foot
 /// without a swing progresses linearly in time.
@@ -114,15 +115,15 @@ class BaseProgress {
       for (int i = j - w; i <= j + w; ++i) sum += raw[std::clamp(i, 0, n - 1)];
       s_[j] = sum / (2 * w + 1);
     }
+    // Exactly 0 at t = 0 and 1 at T (a swing that starts at t = 0 moves s(0) off 0).
     const double s0 = s_.front(), s1 = s_.back();
-    for (double& v : s_) v = s1 - s0 > 1e-9 ? (v - s0) / (s1 - s0) : 0.0;
-    if (!(s1 - s0 > 1e-9))
-      for (int j = 0; j < n; ++j) s_[j] = static_cast<double>(j) / (n - 1);
+    for (int j = 0; j < n; ++j)
+      s_[j] = s1 - s0 > 1e-9 ? (s_[j] - s0) / (s1 - s0) : static_cast<double>(j) / (n - 1);
   }
   double operator()(double t) const {
     const double u = std::clamp(t, 0.0, T_) / dt_;
     const int j = std::min(static_cast<int>(u), static_cast<int>(s_.size()) - 2);
-    return s_[j] + (u - j) * (s_[j + 1] - s_[j]);
+    return std::clamp(s_[j] + (u - j) * (s_[j + 1] - s_[j]), 0.0, 1.0);
   }
 
  private:

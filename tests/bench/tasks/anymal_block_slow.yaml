@@ -1,0 +1,9 @@
+# A task beyond the public set (tests/bench/results/2026-12-14-session12.md, -session13.md):
+# towr-cli batch tests/bench/tasks/*.yaml -j 2 -o DIR
+name: anymal_block_slow
+robot: anymal
+terrain: block
+duration: 3.2
+goal:
+  base: {pos: [2.1, 0, nominal]}
+gait: {pattern: walk, steps_per_foot: 5, optimize_timing: true}

@@ -1,0 +1,9 @@
+# A task beyond the public set (tests/bench/results/2026-12-14-session12.md, -session13.md):
+# towr-cli batch tests/bench/tasks/*.yaml -j 2 -o DIR
+name: hyq_block_b
+robot: hyq
+terrain: block
+duration: 3.0
+goal:
+  base: {pos: [2.3, -0.2, nominal]}
+gait: {pattern: walk, steps_per_foot: 5, optimize_timing: true}
