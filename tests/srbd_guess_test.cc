@@ -46,5 +46,24 @@ TEST(SrbdPhaseGuess, TheBaseStandsWhileAllFeetStandAndMovesWithThem) {
   EXPECT_LT(excess, 0.05);
 }
 
+/// A horizon far shorter than the progress' smoothing window (0.1 s) still gives a finite
+/// guess from the start to the goal (the window's sample count must not overflow).
+TEST(SrbdPhaseGuess, AVeryShortHorizonGivesAFiniteGuess) {
+  Problem p = testing::TestProblem("biped", TerrainType::kFlat, 1.0, 0.5, "walk", 2, false);
+  const double scale = 1e-12;
+  for (auto& fp : p.gait.phases)
+    for (double& d : fp.durations) d *= scale;
+  p.duration *= scale;
+  auto terrain = MakeTerrain(p.terrain);
+  SrbdPhaseFormulation f(p, *terrain, p.gait.phases, SrbdPhaseFormulation::Options{});
+  const SrbdModel& m = f.model();
+  const Eigen::VectorXd x = f.nlp().InitialGuess();
+  ASSERT_TRUE(x.allFinite());
+  for (const auto& node : m.base_lin.nodes()) {
+    EXPECT_GE(x[node.pos_var], -1e-9);
+    EXPECT_LE(x[node.pos_var], 0.5 + 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace towr

@@ -108,7 +108,9 @@ class BaseProgress {
       }
     }
     for (double& r : raw) r /= std::max<size_t>(1, schedule.size());
-    const int w = static_cast<int>(std::round(kProgressSmoothing / dt_));
+    // (At most n samples either side, which already averages everything: a horizon far
+    // shorter than the window must not overflow the count.)
+    const int w = static_cast<int>(std::min<double>(std::round(kProgressSmoothing / dt_), n));
     s_.resize(n);
     for (int j = 0; j < n; ++j) {
       double sum = 0;
