@@ -79,7 +79,7 @@ BasePose TerrainPose(const Problem& p, const Terrain& terrain, double s) {
 /// without a swing progresses linearly in time.
 class BaseProgress {
  public:
-  BaseProgress(const ContactSchedule& schedule, double T) : T_(T) {
+  BaseProgress(const ContactSchedule& schedule, double T) {
     constexpr double kDt = 0.001;
     constexpr double kProgressSmoothing = 0.1;  // [s]
     const int n = std::max(2, static_cast<int>(std::ceil(T / kDt)) + 1);
@@ -88,23 +88,25 @@ class BaseProgress {
     for (const FootPhases& f : schedule) {
       int swings = 0;
       for (size_t k = 0; k < f.durations.size(); ++k) swings += f.IsStance(k) ? 0 : 1;
+      // One pass over the samples: phase k starts at `start`, after `done` whole swings.
+      size_t k = 0;
+      double start = 0, done = 0;
       for (int j = 0; j < n; ++j) {
         const double t = j * dt_;
         if (swings == 0) {
           raw[j] += t / T;
           continue;
         }
-        double start = 0, done = 0;
-        for (size_t k = 0; k < f.durations.size(); ++k) {
-          const double d = f.durations[k];
-          if (t < start + d || k + 1 == f.durations.size()) {
-            if (!f.IsStance(k)) done += d > 0 ? std::clamp((t - start) / d, 0.0, 1.0) : 1.0;
-            break;
-          }
+        while (k + 1 < f.durations.size() && t >= start + f.durations[k]) {
           if (!f.IsStance(k)) done += 1;
-          start += d;
+          start += f.durations[k++];
         }
-        raw[j] += done / swings;
+        double progress = done;
+        if (!f.IsStance(k)) {
+          const double d = f.durations[k];
+          progress += d > 0 ? std::clamp((t - start) / d, 0.0, 1.0) : 1.0;
+        }
+        raw[j] += progress / swings;
       }
     }
     for (double& r : raw) r /= std::max<size_t>(1, schedule.size());
@@ -123,13 +125,14 @@ class BaseProgress {
       s_[j] = s1 - s0 > 1e-9 ? (s_[j] - s0) / (s1 - s0) : static_cast<double>(j) / (n - 1);
   }
   double operator()(double t) const {
-    const double u = std::clamp(t, 0.0, T_) / dt_;
-    const int j = std::min(static_cast<int>(u), static_cast<int>(s_.size()) - 2);
+    const int last = static_cast<int>(s_.size()) - 1;
+    const double u = std::clamp(t / dt_, 0.0, static_cast<double>(last));
+    const int j = std::min(static_cast<int>(u), last - 1);
     return std::clamp(s_[j] + (u - j) * (s_[j + 1] - s_[j]), 0.0, 1.0);
   }
 
  private:
-  double T_, dt_;
+  double dt_;
   std::vector<double> s_;
 };
 
