@@ -722,6 +722,22 @@ INSTANTIATE_TEST_SUITE_P(
         // Ranges.
         BadCase{"negative_duration", "robot: biped\nduration: -0.1\n", {}, "bad.yaml", 2, 11,
                 "duration", "must be > 0, got -0.1"},
+        // A horizon the discretization and the phase-duration bounds can hold (srbd_phase).
+        BadCase{"horizon_below_base_piece", "duration: 1e-12\n", {}, "bad.yaml", 1, 11,
+                "duration", "must be at least discretization.base_poly_duration = 0.025 s (one "
+                "base polynomial), got 1e-12"},
+        BadCase{"horizon_below_dynamics_step",
+                "duration: 0.04\ndiscretization: {base_poly_duration: 0.01, dt_dynamics: 0.05}\n",
+                {}, "bad.yaml", 1, 11, "duration",
+                "must be at least discretization.dt_dynamics = 0.05 s (one dynamics interval), "
+                "got 0.04"},
+        BadCase{"phases_longer_than_horizon", "duration: 0.5\ngait: {optimize_timing: true}\n",
+                {}, "bad.yaml", 2, 7, "gait",
+                "foot LF has 7 phases; with each phase's duration within [0.1, 2] s they take "
+                "0.7 to 14 s, but duration = 0.5 s"},
+        BadCase{"phase_bounds_too_long",
+                "duration: 2\ngait: {optimize_timing: true, phase_duration_bounds: [0.3, 2]}\n",
+                {}, "bad.yaml", 2, 54, "gait.phase_duration_bounds", "they take 2.1 to 14 s"},
         BadCase{"negative_dt", "discretization: {dt_dynamics: -0.1}\n", {}, "bad.yaml", 1, 31,
                 "discretization.dt_dynamics", "must be > 0, got -0.1"},
         BadCase{"zero_polys", "discretization:\n  polys_per_swing: 0\n", {}, "bad.yaml", 2, 20,

@@ -1363,6 +1363,52 @@ std::string ReadProblemName(const At& at) {
   return name;
 }
 
+/// srbd_phase: a horizon the discretization and, with optimized timing, the phase-duration
+/// bounds can hold. Shorter than one base polynomial or one dynamics interval, the NLP has a
+/// single base piece of that length (a horizon of 1e-12 s ran to max_iter); a foot whose K
+/// phases cannot sum to the horizon within [K min, K max] makes the phase_durations rows
+/// infeasible whatever the solver does.
+void CheckHorizon(const At& root, const Problem& p) {
+  if (p.formulation != Formulation::kSrbdPhase) return;
+  const At duration = Child(root, "duration");
+  const Discretization& d = p.discretization;
+  const struct {
+    const char* key;
+    double value;
+    const char* what;
+  } steps[] = {{"base_poly_duration", d.base_poly_duration, "one base polynomial"},
+               {"dt_dynamics", d.dt_dynamics, "one dynamics interval"}};
+  for (const auto& step : steps) {
+    if (p.duration < step.value) {
+      Fail(duration, "must be at least discretization." + std::string(step.key) + " = " +
+                         FormatNumber(step.value) + " s (" + step.what + "), got " +
+                         FormatNumber(p.duration));
+    }
+  }
+  if (!p.gait.optimize_timing) return;
+  const ContactSchedule schedule = ResolveSchedule(p);
+  const double lo = p.gait.phase_duration_bounds[0], hi = p.gait.phase_duration_bounds[1];
+  auto brief = [](double v) {  // 0.7, not 0.7000000000000001
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.6g", v);
+    return std::string(text);
+  };
+  for (size_t f = 0; f < schedule.size(); ++f) {
+    const double k = static_cast<double>(schedule[f].durations.size());
+    if (k < 2) continue;  // a foot that never switches has no timing variables
+    if (p.duration < k * lo - 1e-9 || p.duration > k * hi + 1e-9) {
+      const At gait = Child(root, "gait");
+      const At bounds = Child(gait, "phase_duration_bounds");
+      Fail(bounds.present ? bounds : gait,
+           "foot " + p.robot.feet[f].name + " has " + FormatNumber(k) +
+               " phases; with each phase's duration within [" + FormatNumber(lo) + ", " +
+               FormatNumber(hi) + "] s they take " + brief(k * lo) + " to " +
+               brief(k * hi) + " s, but duration = " + FormatNumber(p.duration) +
+               " s (change duration, gait.steps_per_foot or gait.phase_duration_bounds)");
+    }
+  }
+}
+
 Problem ReadProblem(const YAML::Node& doc, const Source& src, const std::string& default_name) {
   const At root(&src, doc, "", YAML::Mark::null_mark(), false);
   if (Given(root) && !doc.IsMap()) {
@@ -1402,6 +1448,7 @@ Problem ReadProblem(const YAML::Node& doc, const Source& src, const std::string&
   ReadVerify(Child(root, "verify"), &p.verify);
   ReadSwingClearance(Child(root, "swing_clearance"), &p.swing_clearance);
   ReadZmpFootholds(Child(root, "zmp_footholds"), p, &p.zmp_footholds);
+  CheckHorizon(root, p);
   // zmp_footholds: the phase planner sets the horizon (docs/formulation-zmp-footholds.md).
   if (p.formulation == Formulation::kZmpFootholds) p.duration = PlannedHorizon(p);
   NoteGoalSpot(root, &p);

@@ -1,0 +1,3 @@
+name: x
+robot: monoped
+duration: 1.0e-12
