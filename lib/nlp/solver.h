@@ -26,6 +26,12 @@ struct SolverOptions {
   /// Ipopt does with acceptable points, at the last such iterate when its line search would
   /// have to enter the restoration phase or that phase fails. Ignored for an NLP with costs.
   int feasible_iterations = 0;
+  /// Ipopt's adaptive barrier strategy without its fall-back to the monotone (Fiacco-McCormick)
+  /// mode (`adaptive_mu_globalization never-monotone-mode`). In the monotone mode the barrier
+  /// parameter only falls once the barrier problem's KKT error, dual infeasibility included,
+  /// is below a multiple of it; a feasibility problem whose multipliers have grown can stay
+  /// there for hundreds of iterations (docs/formulation-srbd-phase.md, "Barrier strategy").
+  bool never_monotone_mu = false;
   /// If > 0: a solve whose constraint violation (IterationInfo::constraint_violation, Ipopt's
   /// internally scaled inf_pr, not the unscaled violation above) has not once come down to
   /// give_up_violation by this iteration ends there, with status kStatusGivenUp (not

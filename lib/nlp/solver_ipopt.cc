@@ -234,6 +234,8 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   o.SetNumericValue("tol", options.tol);
   o.SetNumericValue("constr_viol_tol", options.constr_viol_tol);
   o.SetStringValue("jacobian_approximation", "exact");
+  if (options.never_monotone_mu)
+    o.SetStringValue("adaptive_mu_globalization", "never-monotone-mode");
   if (options.feasible_iterations > 0 && nlp.costs().empty()) {
     // Acceptable = feasible: the same constraint tolerance, no demand on the multipliers or
     // the complementarity (SolverOptions::feasible_iterations; acceptable_obj_change_tol is

@@ -278,6 +278,13 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   ContactSchedule schedule = ResolveSchedule(p);
 
   SolverOptions opt = SolverOptionsFor(p);
+  // Every stage runs Ipopt's adaptive barrier strategy without its monotone fall-back
+  // (session 14, SolverOptions::never_monotone_mu): in that mode the barrier parameter waits
+  // for the dual infeasibility, which in these problems without an objective grows to
+  // 1e7-1e10, and a stage or check round stalled for hundreds of iterations at mu = 0.4
+  // (biped_run_stairs' first check round: 809; the task takes 21 iterations in all without
+  // the fall-back). docs/formulation-srbd-phase.md, "Barrier strategy".
+  opt.never_monotone_mu = true;
   auto solve = [&](Nlp& nlp) { return SolveTask(nlp, opt, progress, p); };
 
   // Stage 1 without the swing-clearance rows: they make the feasible set of a swing over an
