@@ -63,10 +63,12 @@ set_tests_properties(e2e_reproducible_hyq_walk_flat PROPERTIES TIMEOUT 300)
 
 # ANYmal across a 0.7 m gap (tests/data/anymal_gap_wide.yaml): stage 0 from the walk is
 # given up at iteration 150 (half of stage 0's 300); it is planned from the bound
-# (gait.fallback_pattern auto). One OpenBLAS kernel pinned: the test is about which stages
-# run, not about the CPU's kernel. Sandybridge, not the goldens' Nehalem: since session 14's
-# barrier strategy, under Nehalem stage 0 from the walk converges at iteration 145 and
-# stage 1 then runs out of time (Haswell and Sandybridge take the fallback, 201 iterations).
+# (gait.fallback_pattern auto). One OpenBLAS kernel pinned, so that the stages that run do
+# not depend on the CPU's own kernel choice. Sandybridge (needs AVX, which this CI machine
+# has), not the goldens' Nehalem: since session 14's barrier strategy, under Nehalem stage 0
+# from the walk converges at iteration 145 and stage 1 then runs out of time, a failure of
+# that kernel reported in docs/status.md (Haswell and Sandybridge take the fallback, 201
+# iterations).
 # (Until session 12 this was biped_chimney_lr, whose walk stage 0 converges since the base
 # guess moves with the feet.)
 add_test(NAME e2e_reproducible_anymal_gap_wide
@@ -79,7 +81,7 @@ set_tests_properties(e2e_reproducible_anymal_gap_wide PROPERTIES TIMEOUT 600
 
 # The biped running up the stairs within 300 iterations (tests/data/biped_run_stairs_budget.yaml):
 # a check round stalled in Ipopt's monotone barrier mode until session 14 (solver option
-# never_monotone_mu). Kernel pinned as above.
+# never_monotone_mu). Nehalem pinned, as for the goldens.
 add_test(NAME e2e_biped_run_stairs_budget
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
                  -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/biped_run_stairs_budget.yaml

@@ -735,9 +735,23 @@ INSTANTIATE_TEST_SUITE_P(
                 {}, "bad.yaml", 2, 7, "gait",
                 "foot LF has 7 phases; with each phase's duration within [0.1, 2] s they take "
                 "0.7 to 14 s, but duration = 0.5 s"},
-        BadCase{"phase_bounds_too_long",
+        BadCase{"phase_minimum_too_long",
                 "duration: 2\ngait: {optimize_timing: true, phase_duration_bounds: [0.3, 2]}\n",
                 {}, "bad.yaml", 2, 54, "gait.phase_duration_bounds", "they take 2.1 to 14 s"},
+        BadCase{"horizon_beyond_phase_maximum",
+                "duration: 30\ngait: {optimize_timing: true}\n", {}, "bad.yaml", 2, 7, "gait",
+                "they take 0.7 to 14 s, but duration = 30 s (change duration, "
+                "gait.steps_per_foot or gait.phase_duration_bounds)"},
+        BadCase{"explicit_phases_shorter_than_minimum",
+                "robot: monoped\nduration: 0.2\ngait:\n  optimize_timing: true\n  phases:\n"
+                "    F: {contact_at_start: true, durations: [0.05, 0.1, 0.05]}\n",
+                {}, "bad.yaml", 4, 3, "gait", "foot F has 3 phases; with each phase's "
+                "duration within [0.1, 2] s they take 0.3 to 6 s, but duration = 0.2 s (change "
+                "duration, gait.phases or gait.phase_duration_bounds)"},
+        BadCase{"base_piece_longer_than_default_horizon",
+                "discretization: {base_poly_duration: 3}\n", {}, "bad.yaml", 1, 38,
+                "discretization.base_poly_duration",
+                "must be at most duration = 2 s (one base polynomial within the horizon), got 3"},
         BadCase{"negative_dt", "discretization: {dt_dynamics: -0.1}\n", {}, "bad.yaml", 1, 31,
                 "discretization.dt_dynamics", "must be > 0, got -0.1"},
         BadCase{"zero_polys", "discretization:\n  polys_per_swing: 0\n", {}, "bad.yaml", 2, 20,

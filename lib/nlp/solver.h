@@ -31,6 +31,9 @@ struct SolverOptions {
   /// parameter only falls once the barrier problem's KKT error, dual infeasibility included,
   /// is below a multiple of it; a feasibility problem whose multipliers have grown can stay
   /// there for hundreds of iterations (docs/formulation-srbd-phase.md, "Barrier strategy").
+  /// Only the adaptive strategy has this option; Ipopt runs it by default with the
+  /// limited-memory Hessian, the only one available (an options file that sets
+  /// `mu_strategy monotone` makes this a no-op).
   bool never_monotone_mu = false;
   /// If > 0: a solve whose constraint violation (IterationInfo::constraint_violation, Ipopt's
   /// internally scaled inf_pr, not the unscaled violation above) has not once come down to

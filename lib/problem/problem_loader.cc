@@ -1364,10 +1364,11 @@ std::string ReadProblemName(const At& at) {
 }
 
 /// srbd_phase: a horizon the discretization and, with optimized timing, the phase-duration
-/// bounds can hold. Shorter than one base polynomial or one dynamics interval, the NLP has a
-/// single base piece of that length (a horizon of 1e-12 s ran to max_iter); a foot whose K
-/// phases cannot sum to the horizon within [K min, K max] makes the phase_durations rows
-/// infeasible whatever the solver does.
+/// bounds can hold. A horizon shorter than one base polynomial or one dynamics interval is
+/// below the discretization the problem asks for (a policy: such a task is not a motion;
+/// a horizon of 1e-12 s was accepted and ran to max_iter). A foot whose K phases cannot sum
+/// to the horizon within [K min, K max] makes the phase_durations rows infeasible whatever
+/// the solver does.
 void CheckHorizon(const At& root, const Problem& p) {
   if (p.formulation != Formulation::kSrbdPhase) return;
   const At duration = Child(root, "duration");
@@ -1380,6 +1381,12 @@ void CheckHorizon(const At& root, const Problem& p) {
                {"dt_dynamics", d.dt_dynamics, "one dynamics interval"}};
   for (const auto& step : steps) {
     if (p.duration < step.value) {
+      // At the duration if the file (or --set) gives it, else at the step that is too long.
+      const At step_at = Child(Child(root, "discretization"), step.key);
+      if (!duration.present && step_at.present) {
+        Fail(step_at, "must be at most duration = " + FormatNumber(p.duration) + " s (" +
+                          step.what + " within the horizon), got " + FormatNumber(step.value));
+      }
       Fail(duration, "must be at least discretization." + std::string(step.key) + " = " +
                          FormatNumber(step.value) + " s (" + step.what + "), got " +
                          FormatNumber(p.duration));
@@ -1404,7 +1411,9 @@ void CheckHorizon(const At& root, const Problem& p) {
                " phases; with each phase's duration within [" + FormatNumber(lo) + ", " +
                FormatNumber(hi) + "] s they take " + brief(k * lo) + " to " +
                brief(k * hi) + " s, but duration = " + FormatNumber(p.duration) +
-               " s (change duration, gait.steps_per_foot or gait.phase_duration_bounds)");
+               " s (change duration, " +
+               (p.gait.pattern == "explicit" ? "gait.phases" : "gait.steps_per_foot") +
+               " or gait.phase_duration_bounds)");
     }
   }
 }
