@@ -27,7 +27,9 @@ bool InContact(const FootPhases& foot, double t) {
   return !contact;  // past the end: the last phase
 }
 
-int CountSwings(const FootPhases& foot) {
+/// Swings of a foot counted from the phase parity (independent of the library's CountSwings,
+/// which the schedules under test are built with).
+int SwingsByParity(const FootPhases& foot) {
   int swings = 0;
   for (size_t i = 0; i < foot.durations.size(); ++i) {
     if (foot.contact_at_start != (i % 2 == 0)) ++swings;
@@ -91,7 +93,7 @@ TEST(MakeGait, EveryPatternIsConsistent) {
             int expected = steps;
             if (p.name == "stand") expected = 0;
             if (p.name == "left_hop" && f == kR) expected = std::min(steps, 1);
-            EXPECT_EQ(CountSwings(foot), expected) << where << " foot " << f;
+            EXPECT_EQ(SwingsByParity(foot), expected) << where << " foot " << f;
           }
         }
       }

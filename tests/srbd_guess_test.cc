@@ -34,8 +34,12 @@ TEST(SrbdPhaseGuess, TheBaseStandsWhileAllFeetStandAndMovesWithThem) {
   for (int n = 0; n < nn; ++n) {
     const double t = n * dt, bx = x[m.base_lin.nodes()[n].pos_var];
     // 0.1 s: the progress' smoothing window.
-    if (t <= first_lift - 0.1) EXPECT_NEAR(bx, 0.0, 1e-3) << "t = " << t;
-    if (t >= last_touch + 0.1) EXPECT_NEAR(bx, 1.2, 1e-3) << "t = " << t;
+    if (t <= first_lift - 0.1) {
+      EXPECT_NEAR(bx, 0.0, 1e-3) << "t = " << t;
+    }
+    if (t >= last_touch + 0.1) {
+      EXPECT_NEAR(bx, 1.2, 1e-3) << "t = " << t;
+    }
     EXPECT_GE(bx, prev - 1e-12) << "t = " << t;
     prev = bx;
   }

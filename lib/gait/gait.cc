@@ -244,15 +244,14 @@ std::string Format(double v) {
   return s.str();
 }
 
-/// Number of swings (maximal runs of non-contact) of one foot.
+}  // namespace
+
 int CountSwings(const FootPhases& foot) {
   int swings = 0;
   for (size_t i = 0; i < foot.durations.size(); ++i)
     if (!foot.IsStance(i)) ++swings;
   return swings;
 }
-
-}  // namespace
 
 const std::vector<GaitPatternInfo>& GaitPatterns() {
   static const std::vector<GaitPatternInfo> kPatterns = [] {

@@ -38,6 +38,9 @@ const std::vector<GaitPatternInfo>& GaitPatterns();
 ContactSchedule MakeGait(const std::string& pattern, int n_feet, int steps_per_foot,
                          double horizon);
 
+/// Number of swings (maximal runs of non-contact) of one foot.
+int CountSwings(const FootPhases& foot);
+
 /// Checks an explicit schedule: n_feet entries, durations > 0, each foot sums to horizon
 /// within 1e-6. Returns an empty string if fine, otherwise what is wrong.
 std::string CheckSchedule(const ContactSchedule& schedule, int n_feet, double horizon);

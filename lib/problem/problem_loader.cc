@@ -872,6 +872,13 @@ const std::vector<std::string> kOutputKeys = {"sample_dt", "render"};
 const std::vector<std::string> kRenderKeys = {"frames", "video", "fps", "width", "height"};
 const int kMaxStepsPerFoot = 100;
 
+/// A number for a message, to 6 significant digits: 0.7, not 0.7000000000000001.
+std::string ShortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6g", v);
+  return std::string(text);
+}
+
 /// On a height map, the start and goal base xy (`pos` under `initial.base` / `goal.base`) must
 /// lie on the grid: beyond it the terrain is the clamped border height, not the ground the map
 /// describes. A coordinate the goal leaves free is not checked.
@@ -881,11 +888,6 @@ void CheckOnHeightMap(const At& root, const Problem& p) {
   const auto* map = dynamic_cast<const HeightMapTerrain*>(terrain.get());
   if (!map) return;
   const Eigen::Vector2d lo = map->origin(), hi = map->max_corner();
-  const auto num = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.6g", v);
-    return std::string(text);
-  };
   const auto check = [&](const char* part, const BaseState& base,
                          const std::vector<std::string>& free) {
     const At pos = Child(Child(Child(root, part), "base"), "pos");
@@ -894,10 +896,10 @@ void CheckOnHeightMap(const At& root, const Problem& p) {
       const double v = base.pos[k];
       if (v >= lo[k] && v <= hi[k]) continue;
       Fail(pos.present ? pos : Child(root, part),
-           std::string(part) + " base " + (k == 0 ? "x" : "y") + " = " + num(v) +
-               " m is outside the height map, which covers x " + num(lo.x()) + " .. " +
-               num(hi.x()) + " m, y " + num(lo.y()) + " .. " +
-               num(hi.y()) + " m (" + p.terrain.file + ")");
+           std::string(part) + " base " + (k == 0 ? "x" : "y") + " = " + ShortNumber(v) +
+               " m is outside the height map, which covers x " + ShortNumber(lo.x()) + " .. " +
+               ShortNumber(hi.x()) + " m, y " + ShortNumber(lo.y()) + " .. " +
+               ShortNumber(hi.y()) + " m (" + p.terrain.file + ")");
     }
   };
   check("initial", p.initial.base, {});
@@ -1395,22 +1397,17 @@ void CheckHorizon(const At& root, const Problem& p) {
   if (!p.gait.optimize_timing) return;
   const ContactSchedule schedule = ResolveSchedule(p);
   const double lo = p.gait.phase_duration_bounds[0], hi = p.gait.phase_duration_bounds[1];
-  auto brief = [](double v) {  // 0.7, not 0.7000000000000001
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.6g", v);
-    return std::string(text);
-  };
   for (size_t f = 0; f < schedule.size(); ++f) {
-    const double k = static_cast<double>(schedule[f].durations.size());
+    const size_t k = schedule[f].durations.size();
     if (k < 2) continue;  // a foot that never switches has no timing variables
     if (p.duration < k * lo - 1e-9 || p.duration > k * hi + 1e-9) {
       const At gait = Child(root, "gait");
       const At bounds = Child(gait, "phase_duration_bounds");
       Fail(bounds.present ? bounds : gait,
-           "foot " + p.robot.feet[f].name + " has " + FormatNumber(k) +
+           "foot " + p.robot.feet[f].name + " has " + std::to_string(k) +
                " phases; with each phase's duration within [" + FormatNumber(lo) + ", " +
-               FormatNumber(hi) + "] s they take " + brief(k * lo) + " to " +
-               brief(k * hi) + " s, but duration = " + FormatNumber(p.duration) +
+               FormatNumber(hi) + "] s they take " + ShortNumber(k * lo) + " to " +
+               ShortNumber(k * hi) + " s, but duration = " + FormatNumber(p.duration) +
                " s (change duration, " +
                (p.gait.pattern == "explicit" ? "gait.phases" : "gait.steps_per_foot") +
                " or gait.phase_duration_bounds)");

@@ -86,17 +86,16 @@ class BaseProgress {
     dt_ = T / (n - 1);
     std::vector<double> raw(n, 0.0);
     for (const FootPhases& f : schedule) {
-      int swings = 0;
-      for (size_t k = 0; k < f.durations.size(); ++k) swings += f.IsStance(k) ? 0 : 1;
+      const int swings = CountSwings(f);
+      if (swings == 0) {
+        for (int j = 0; j < n; ++j) raw[j] += j * dt_ / T;
+        continue;
+      }
       // One pass over the samples: phase k starts at `start`, after `done` whole swings.
       size_t k = 0;
       double start = 0, done = 0;
       for (int j = 0; j < n; ++j) {
         const double t = j * dt_;
-        if (swings == 0) {
-          raw[j] += t / T;
-          continue;
-        }
         while (k + 1 < f.durations.size() && t >= start + f.durations[k]) {
           if (!f.IsStance(k)) done += 1;
           start += f.durations[k++];
