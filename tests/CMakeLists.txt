@@ -62,13 +62,15 @@ add_test(NAME e2e_reproducible_hyq_walk_flat
 set_tests_properties(e2e_reproducible_hyq_walk_flat PROPERTIES TIMEOUT 300)
 
 # ANYmal across a 0.7 m gap (tests/data/anymal_gap_wide.yaml): stage 0 from the walk is
-# given up at iteration 150 (half of stage 0's 300); it is planned from the bound
+# given up at iteration 150 (half of stage 0's 300), or earlier once it has used two thirds
+# of the stage-0 time (session 15; Sandybridge on this machine: 150 iterations in 19 s, so
+# on a slower one the time rule may come first); it is planned from the bound
 # (gait.fallback_pattern auto). One OpenBLAS kernel pinned, so that the stages that run do
 # not depend on the CPU's own kernel choice. Sandybridge (needs AVX, which this CI machine
-# has), not the goldens' Nehalem: since session 14's barrier strategy, under Nehalem stage 0
-# from the walk converges at iteration 145 and stage 1 then runs out of time, a failure of
-# that kernel reported in docs/status.md (Haswell and Sandybridge take the fallback, 201
-# iterations).
+# has), not the goldens' Nehalem: under Nehalem stage 0 from the walk converges at
+# iteration 145 (since session 14's barrier strategy) unless the time rule ends it first,
+# which on this machine it does at about iteration 104, 20 s; on a machine 1.4x faster it
+# would not, and stage 1 from that plan runs out of time (docs/status.md).
 # (Until session 12 this was biped_chimney_lr, whose walk stage 0 converges since the base
 # guess moves with the feet.)
 add_test(NAME e2e_reproducible_anymal_gap_wide

@@ -1,9 +1,10 @@
 # A problem whose stage 0 from its gait pattern does not converge is planned from
 # gait.fallback_pattern (docs/formulation-srbd-phase.md, "Staged solve"): the summary says so,
 # the written problem.yaml names the pattern it was planned from, and solving that file
-# again gives the same plan byte for byte without the first try, SKIPPED iterations fewer
-# (stage 0 from the problem's own pattern, given up). Arguments: CLI, PROBLEM, OUT, FALLBACK
-# (the pattern expected), SKIPPED.
+# again gives the same plan byte for byte without the first try, at most SKIPPED iterations
+# fewer (stage 0 from the problem's own pattern, given up at its give-up iteration, or earlier
+# when it has used its share of the CPU time first; the plan does not depend on which).
+# Arguments: CLI, PROBLEM, OUT, FALLBACK (the pattern expected), SKIPPED.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${CLI} solve ${PROBLEM} -o ${OUT}/a -q --no-render RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -40,7 +41,7 @@ string(JSON iterations_a GET "${summary}" iterations)
 string(JSON iterations_b GET "${summary_b}" iterations)
 math(EXPR skipped "${iterations_a} - ${iterations_b}")
 string(FIND "${message_b}" "fallback" at)
-if(NOT at EQUAL -1 OR NOT skipped EQUAL SKIPPED)
+if(NOT at EQUAL -1 OR skipped LESS 1 OR skipped GREATER SKIPPED)
   message(FATAL_ERROR "the re-solve took ${iterations_b} iterations against ${iterations_a} "
-                      "(expected ${SKIPPED} fewer): ${message_b}")
+                      "(expected 1 to ${SKIPPED} fewer): ${message_b}")
 endif()

@@ -104,7 +104,8 @@ class SquareCost : public CostTerm {
 
 SolverResult SolveDiskLine(int feasible_iterations, bool with_cost, Nlp& nlp,
                            int give_up_iteration = 0, double give_up_violation = 0,
-                           std::vector<double>* violations = nullptr) {
+                           std::vector<double>* violations = nullptr,
+                           double give_up_cpu_time = 0) {
   VariableSet v;
   v.name = "v";
   v.initial = Eigen::Vector2d(3, 2);  // outside the disk, off the line
@@ -119,6 +120,7 @@ SolverResult SolveDiskLine(int feasible_iterations, bool with_cost, Nlp& nlp,
   opt.feasible_iterations = feasible_iterations;
   opt.give_up_iteration = give_up_iteration;
   opt.give_up_violation = give_up_violation;
+  opt.give_up_cpu_time = give_up_cpu_time;
   ProgressCallback record;
   if (violations)
     record = [violations](const IterationInfo& i) {
@@ -179,6 +181,26 @@ TEST(Nlp, SolveGivesUpWhenNotFeasibleByTheGivenIteration) {
   EXPECT_EQ(cut.status, kStatusGivenUp);
   EXPECT_FALSE(cut.converged);
   EXPECT_EQ(cut.iterations, 4);
+}
+
+// give_up_cpu_time applies the same rule once the solve has used that much CPU time: with a
+// time every iteration exceeds, a solve whose violation never came down to the threshold
+// ends at its first iteration; one that got there (the threshold at the starting point's
+// violation) is not touched, and neither is a solve without the option.
+TEST(Nlp, SolveGivesUpWhenNotFeasibleWithinTheGivenCpuTime) {
+  Nlp plain_nlp, cut_nlp, kept_nlp;
+  std::vector<double> v;
+  const SolverResult plain = SolveDiskLine(0, false, plain_nlp, 0, 0, &v);
+  ASSERT_TRUE(plain.converged);
+  ASSERT_GT(plain.iterations, 1);
+  ASSERT_GT(v[0], 0.0);
+  const SolverResult cut = SolveDiskLine(0, false, cut_nlp, 0, 0.5 * v[0], nullptr, 1e-12);
+  EXPECT_EQ(cut.status, kStatusGivenUp);
+  EXPECT_FALSE(cut.converged);
+  EXPECT_EQ(cut.iterations, 0);
+  const SolverResult kept = SolveDiskLine(0, false, kept_nlp, 0, v[0], nullptr, 1e-12);
+  EXPECT_EQ(kept.status, plain.status);
+  EXPECT_EQ(kept.iterations, plain.iterations);
 }
 
 TEST(Nlp, OptionsComeFromTheProblemNotFromAStrayIpoptOpt) {

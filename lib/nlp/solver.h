@@ -41,6 +41,10 @@ struct SolverOptions {
   /// converged). For a try that has a second way to go when it fails.
   int give_up_iteration = 0;
   double give_up_violation = 0;
+  /// If > 0: the same rule also ends the solve once it has used this much CPU time [s]
+  /// (whichever of the two comes first), so that the second way still has time left when
+  /// the iterations of the first are slow.
+  double give_up_cpu_time = 0;
 };
 
 /// One line of progress, reported after every solver iteration.

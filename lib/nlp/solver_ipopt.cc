@@ -49,7 +49,8 @@ class IpoptAdapter : public Ipopt::TNLP {
   IpoptAdapter(Nlp& nlp, const ProgressCallback& progress, const SolverOptions& options)
       : nlp_(nlp), progress_(progress), start_(Clock::now()),
         give_up_iteration_(options.give_up_iteration),
-        give_up_violation_(options.give_up_violation) {
+        give_up_violation_(options.give_up_violation),
+        give_up_cpu_time_(options.give_up_cpu_time), cpu_start_(std::clock()) {
     x_.resize(nlp.n_variables());
     g_.resize(nlp.n_constraints());
   }
@@ -151,9 +152,11 @@ class IpoptAdapter : public Ipopt::TNLP {
       progress_(info);
     }
     least_violation_ = std::min(least_violation_, inf_pr);
-    if (give_up_iteration_ > 0 && iter >= give_up_iteration_ &&
-        !(least_violation_ <= give_up_violation_))
-      given_up_ = true;
+    const bool late =
+        (give_up_iteration_ > 0 && iter >= give_up_iteration_) ||
+        (give_up_cpu_time_ > 0 &&
+         static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC >= give_up_cpu_time_);
+    if (late && !(least_violation_ <= give_up_violation_)) given_up_ = true;
     // false: Ipopt stops with User_Requested_Stop
     return g_stop_requested == 0 && !given_up_;
   }
@@ -179,6 +182,8 @@ class IpoptAdapter : public Ipopt::TNLP {
   Clock::time_point start_;
   const int give_up_iteration_;
   const double give_up_violation_;
+  const double give_up_cpu_time_;  // [s]
+  const std::clock_t cpu_start_;
   double least_violation_ = std::numeric_limits<double>::infinity();
   Eigen::VectorXd x_, g_;
 };

@@ -45,6 +45,14 @@ constexpr int kStage0FallbackShare = 3;
 // 300; one that is given up still has the fallback, and then the usual guess.
 constexpr int kStage0GiveUpIter = 150;
 constexpr double kStage0GiveUpViolation = 0.1;
+// The same rule also applies once that stage 0 has used two thirds of the stage-0 time
+// (20 s of the default 30), so that the fallback keeps at least a third (session 15). Its
+// iterations can be slow: ANYmal across a 0.7 m gap (tests/data/anymal_gap_wide.yaml) took
+// 31 s for the walk's 150 on this machine's OpenBLAS kernel (its violation never below 30),
+// which left the fallback less than the 1 s it needs to be tried, and the task failed; the
+// fallback from the bound converges in 37 iterations (2.6 s). Of 852 first solves logged in
+// sessions 9-15, every one that came down to the threshold did so within 9.1 s.
+constexpr double kStage0GiveUpCpuFraction = 2.0 / 3.0;
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 // [m] Once a round adds clearance rows, the swings of that round and the later ones stay
 // above an upper envelope of the terrain that rises this far before every edge (Check rounds
@@ -301,6 +309,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   if (!fallback_pattern.empty()) {
     stage0_opt.give_up_iteration = std::max(kStage0GiveUpIter, Stage0Iterations(p) / 2);
     stage0_opt.give_up_violation = kStage0GiveUpViolation;
+    const double stage0_cpu = std::min(opt.max_cpu_time, p.solver.max_cpu_time / kStage0CpuShare);
+    stage0_opt.give_up_cpu_time = kStage0GiveUpCpuFraction * stage0_cpu;
   }
   std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
                                                             relaxed_options, stage0_opt, progress);
