@@ -69,7 +69,7 @@ set_tests_properties(e2e_reproducible_hyq_walk_flat PROPERTIES TIMEOUT 300)
 # not depend on the CPU's own kernel choice. Sandybridge (needs AVX, which this CI machine
 # has), not the goldens' Nehalem: under Nehalem stage 0 from the walk converges at
 # iteration 145 (since session 14's barrier strategy) unless the time rule ends it first,
-# which on this machine it does at about iteration 104, 20 s; on a machine 1.4x faster it
+# which on this machine it does at iteration 103, 20.2 s; on a machine 1.4x faster it
 # would not, and stage 1 from that plan runs out of time (docs/status.md).
 # (Until session 12 this was biped_chimney_lr, whose walk stage 0 converges since the base
 # guess moves with the feet.)

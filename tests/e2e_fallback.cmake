@@ -1,9 +1,10 @@
 # A problem whose stage 0 from its gait pattern does not converge is planned from
 # gait.fallback_pattern (docs/formulation-srbd-phase.md, "Staged solve"): the summary says so,
 # the written problem.yaml names the pattern it was planned from, and solving that file
-# again gives the same plan byte for byte without the first try, at most SKIPPED iterations
-# fewer (stage 0 from the problem's own pattern, given up at its give-up iteration, or earlier
-# when it has used its share of the CPU time first; the plan does not depend on which).
+# again gives the same plan byte for byte without the first try, SKIPPED iterations fewer
+# (stage 0 from the problem's own pattern, given up at its give-up iteration), or fewer but
+# at least 10 s faster (given up earlier, once it had used two thirds of stage 0's time,
+# 20 s of the default budget; the plan does not depend on which).
 # Arguments: CLI, PROBLEM, OUT, FALLBACK (the pattern expected), SKIPPED.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${CLI} solve ${PROBLEM} -o ${OUT}/a -q --no-render RESULT_VARIABLE rc)
@@ -40,8 +41,15 @@ string(JSON message_b GET "${summary_b}" message)
 string(JSON iterations_a GET "${summary}" iterations)
 string(JSON iterations_b GET "${summary_b}" iterations)
 math(EXPR skipped "${iterations_a} - ${iterations_b}")
+string(JSON time_a GET "${summary}" solve_time_s)
+string(JSON time_b GET "${summary_b}" solve_time_s)
+string(REGEX REPLACE "\\..*" "" seconds_a "${time_a}")  # whole seconds
+string(REGEX REPLACE "\\..*" "" seconds_b "${time_b}")
+math(EXPR saved "${seconds_a} - ${seconds_b}")
 string(FIND "${message_b}" "fallback" at)
-if(NOT at EQUAL -1 OR skipped LESS 1 OR skipped GREATER SKIPPED)
-  message(FATAL_ERROR "the re-solve took ${iterations_b} iterations against ${iterations_a} "
-                      "(expected 1 to ${SKIPPED} fewer): ${message_b}")
+if(NOT at EQUAL -1 OR NOT (skipped EQUAL SKIPPED OR (skipped GREATER 0 AND skipped LESS SKIPPED
+                                                     AND saved GREATER_EQUAL 10)))
+  message(FATAL_ERROR "the re-solve took ${iterations_b} iterations in ${time_b} s against "
+                      "${iterations_a} in ${time_a} s (expected ${SKIPPED} fewer, or fewer "
+                      "and at least 10 s less): ${message_b}")
 endif()

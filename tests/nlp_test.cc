@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -126,6 +127,14 @@ SolverResult SolveDiskLine(int feasible_iterations, bool with_cost, Nlp& nlp,
     record = [violations](const IterationInfo& i) {
       violations->push_back(i.constraint_violation);
     };
+  else if (give_up_cpu_time > 0)
+    // At least one tick of the CPU clock passes before the rule is checked (it is checked
+    // after the progress callback), however fast the machine.
+    record = [](const IterationInfo&) {
+      const std::clock_t start = std::clock();
+      while (std::clock() == start) {
+      }
+    };
   return SolveNlp(nlp, opt, record);
 }
 
@@ -186,9 +195,10 @@ TEST(Nlp, SolveGivesUpWhenNotFeasibleByTheGivenIteration) {
 // give_up_cpu_time applies the same rule once the solve has used that much CPU time: with a
 // time every iteration exceeds, a solve whose violation never came down to the threshold
 // ends at its first iteration; one that got there (the threshold at the starting point's
-// violation) is not touched, and neither is a solve without the option.
+// violation) is not touched, and neither is one that never gets there but converges long
+// before the time (1000 s).
 TEST(Nlp, SolveGivesUpWhenNotFeasibleWithinTheGivenCpuTime) {
-  Nlp plain_nlp, cut_nlp, kept_nlp;
+  Nlp plain_nlp, cut_nlp, kept_nlp, early_nlp;
   std::vector<double> v;
   const SolverResult plain = SolveDiskLine(0, false, plain_nlp, 0, 0, &v);
   ASSERT_TRUE(plain.converged);
@@ -201,6 +211,9 @@ TEST(Nlp, SolveGivesUpWhenNotFeasibleWithinTheGivenCpuTime) {
   const SolverResult kept = SolveDiskLine(0, false, kept_nlp, 0, v[0], nullptr, 1e-12);
   EXPECT_EQ(kept.status, plain.status);
   EXPECT_EQ(kept.iterations, plain.iterations);
+  const SolverResult early = SolveDiskLine(0, false, early_nlp, 0, 0.0, nullptr, 1e3);
+  EXPECT_EQ(early.status, plain.status);
+  EXPECT_EQ(early.iterations, plain.iterations);
 }
 
 TEST(Nlp, OptionsComeFromTheProblemNotFromAStrayIpoptOpt) {

@@ -42,8 +42,9 @@ struct SolverOptions {
   int give_up_iteration = 0;
   double give_up_violation = 0;
   /// If > 0: the same rule also ends the solve once it has used this much CPU time [s]
-  /// (whichever of the two comes first), so that the second way still has time left when
-  /// the iterations of the first are slow.
+  /// (whichever of the two comes first; user + system time of the process, as
+  /// SolverResult::cpu_time_s), so that the second way still has time left when the
+  /// iterations of the first are slow.
   double give_up_cpu_time = 0;
 };
 

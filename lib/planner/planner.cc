@@ -25,7 +25,8 @@ constexpr double kRomCutTol = 0.01;  // [m] box excursions that get a row
 constexpr double kStage0Smoothing = 0.05;  // [m] half-width of stage 0's terrain average
 // Stage 0 gets max_iter / 10 iterations (at least 50) and max_cpu_time / 2. The iterations
 // are the limit that binds (300 take 17 s on biped_chimney_lr, the slowest measured), so
-// whether stage 0 is used does not depend on the machine's speed (up to ~1.7x slower).
+// whether stage 0 is used does not depend on the machine's speed (up to ~1.7x slower),
+// except where a fallback exists (kStage0GiveUpCpuFraction, below).
 constexpr int kStage0IterShare = 10;
 constexpr int kStage0MinIter = 50;
 constexpr int kStage0CpuShare = 2;
@@ -46,12 +47,15 @@ constexpr int kStage0FallbackShare = 3;
 constexpr int kStage0GiveUpIter = 150;
 constexpr double kStage0GiveUpViolation = 0.1;
 // The same rule also applies once that stage 0 has used two thirds of the stage-0 time
-// (20 s of the default 30), so that the fallback keeps at least a third (session 15). Its
+// (20 s of the default 30), so that the fallback keeps about a third (session 15). Its
 // iterations can be slow: ANYmal across a 0.7 m gap (tests/data/anymal_gap_wide.yaml) took
 // 31 s for the walk's 150 on this machine's OpenBLAS kernel (its violation never below 30),
 // which left the fallback less than the 1 s it needs to be tried, and the task failed; the
-// fallback from the bound converges in 37 iterations (2.6 s). Of 852 first solves logged in
-// sessions 9-15, every one that came down to the threshold did so within 9.1 s.
+// fallback from the bound converges in 37 iterations (2.6-3.8 s). Of 852 first solves logged
+// in sessions 9-15, every one that came down to the threshold did so within 9.1 s; the one
+// known later case is this task's walk under Nehalem (iteration 145, ~28 s here, extrapolated), whose
+// plan then runs out of time in stage 1. Not applied when the third would be under the 1 s
+// that the fallback needs.
 constexpr double kStage0GiveUpCpuFraction = 2.0 / 3.0;
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 // [m] Once a round adds clearance rows, the swings of that round and the later ones stay
@@ -309,8 +313,10 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   if (!fallback_pattern.empty()) {
     stage0_opt.give_up_iteration = std::max(kStage0GiveUpIter, Stage0Iterations(p) / 2);
     stage0_opt.give_up_violation = kStage0GiveUpViolation;
+    // Stage 0's time, as SolveOnSmoothedTerrain sets it.
     const double stage0_cpu = std::min(opt.max_cpu_time, p.solver.max_cpu_time / kStage0CpuShare);
-    stage0_opt.give_up_cpu_time = kStage0GiveUpCpuFraction * stage0_cpu;
+    if ((1.0 - kStage0GiveUpCpuFraction) * stage0_cpu >= 1.0)
+      stage0_opt.give_up_cpu_time = kStage0GiveUpCpuFraction * stage0_cpu;
   }
   std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
                                                             relaxed_options, stage0_opt, progress);
