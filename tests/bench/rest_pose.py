@@ -22,9 +22,13 @@ Session 15: at x = 1.5 (y = -0.2, 0, 0.2) none of the 15,600-15,900 valid sample
 the valid samples at (1.8, 0) and all at (2.1, 0) can.
 """
 import argparse
+import sys
 
-import numpy as np
-from scipy.optimize import linprog
+try:
+    import numpy as np
+    from scipy.optimize import linprog
+except ImportError as e:  # an optional analysis tool: the project does not install scipy
+    sys.exit(f"rest_pose.py needs numpy and scipy ({e}); on Debian: apt-get install python3-scipy")
 
 MASS, GRAVITY, FRICTION, MAX_NORMAL = 29.5, 9.80665, 0.5, 1000.0
 NOMINAL = np.array([[0.34, 0.19, -0.42], [0.34, -0.19, -0.42],
