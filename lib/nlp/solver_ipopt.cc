@@ -43,6 +43,11 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
+/// CPU time of this process since `start` [s] (user + system, std::clock).
+double CpuSecondsSince(std::clock_t start) {
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+}
+
 /// Ipopt's TNLP view of an Nlp.
 class IpoptAdapter : public Ipopt::TNLP {
  public:
@@ -154,8 +159,7 @@ class IpoptAdapter : public Ipopt::TNLP {
     least_violation_ = std::min(least_violation_, inf_pr);
     const bool late =
         (give_up_iteration_ > 0 && iter >= give_up_iteration_) ||
-        (give_up_cpu_time_ > 0 &&
-         static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC >= give_up_cpu_time_);
+        (give_up_cpu_time_ > 0 && CpuSecondsSince(cpu_start_) >= give_up_cpu_time_);
     if (late && !(least_violation_ <= give_up_violation_)) given_up_ = true;
     // false: Ipopt stops with User_Requested_Stop
     return g_stop_requested == 0 && !given_up_;
@@ -288,7 +292,7 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   const auto t0 = Clock::now();
   const std::clock_t c0 = std::clock();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(adapter);
-  const std::clock_t c1 = std::clock();
+  const double cpu_s = CpuSecondsSince(c0);
   const auto t1 = Clock::now();
 
   SolverResult r;
@@ -301,7 +305,7 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   r.iterations = adapter->iterations_;
   r.objective = adapter->final_obj_;
   r.solve_time_s = Seconds(t0, t1);
-  r.cpu_time_s = static_cast<double>(c1 - c0) / CLOCKS_PER_SEC;
+  r.cpu_time_s = cpu_s;
   r.eval_time_s = adapter->eval_s_;
   r.x = adapter->final_x_.size() == nlp.n_variables() ? adapter->final_x_ : nlp.InitialGuess();
   r.max_violation = nlp.MaxViolation(r.x);

@@ -53,9 +53,9 @@ constexpr double kStage0GiveUpViolation = 0.1;
 // which left the fallback less than the 1 s it needs to be tried, and the task failed; the
 // fallback from the bound converges in 37 iterations (2.6-3.8 s). Of 852 first solves logged
 // in sessions 9-15, every one that came down to the threshold did so within 9.1 s; the one
-// known later case is this task's walk under Nehalem (iteration 145, ~28 s here, extrapolated), whose
-// plan then runs out of time in stage 1. Not applied when the third would be under the 1 s
-// that the fallback needs.
+// known later case is this task's walk under Nehalem (iteration 145, ~28 s here by
+// extrapolation), whose plan then runs out of time in stage 1. Not applied when the third
+// would be under the 1 s that the fallback needs.
 constexpr double kStage0GiveUpCpuFraction = 2.0 / 3.0;
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 // [m] Once a round adds clearance rows, the swings of that round and the later ones stay
@@ -243,6 +243,9 @@ int Stage0Iterations(const Problem& p) {
   return std::max(kStage0MinIter, p.solver.max_iter / kStage0IterShare);
 }
 
+/// Stage 0's CPU time [s], shared with the fallback's stage 0: max_cpu_time / kStage0CpuShare.
+double Stage0CpuTime(const Problem& p) { return p.solver.max_cpu_time / kStage0CpuShare; }
+
 /// Stage 0 of the srbd_phase planner: the stage-1 problem (`options`) on a smoothed copy of
 /// the terrain (heights averaged over +-kStage0Smoothing, a C2 B-spline). Edges, steps and
 /// kinks have no gradient (or a jump) in the real terrain, so a foothold or a swing that
@@ -271,7 +274,7 @@ std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terra
                                  kStage0Smoothing);
   SrbdPhaseFormulation stage0(p, smoothed, schedule, options);
   opt.max_iter = std::max(1, iterations / share);
-  opt.max_cpu_time = std::min(opt.max_cpu_time, p.solver.max_cpu_time / kStage0CpuShare);
+  opt.max_cpu_time = std::min(opt.max_cpu_time, Stage0CpuTime(p));
   return SolveTask(stage0.nlp(), opt, progress, p);
 }
 
@@ -313,10 +316,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   if (!fallback_pattern.empty()) {
     stage0_opt.give_up_iteration = std::max(kStage0GiveUpIter, Stage0Iterations(p) / 2);
     stage0_opt.give_up_violation = kStage0GiveUpViolation;
-    // Stage 0's time, as SolveOnSmoothedTerrain sets it.
-    const double stage0_cpu = std::min(opt.max_cpu_time, p.solver.max_cpu_time / kStage0CpuShare);
-    if ((1.0 - kStage0GiveUpCpuFraction) * stage0_cpu >= 1.0)
-      stage0_opt.give_up_cpu_time = kStage0GiveUpCpuFraction * stage0_cpu;
+    if ((1.0 - kStage0GiveUpCpuFraction) * Stage0CpuTime(p) >= 1.0)
+      stage0_opt.give_up_cpu_time = kStage0GiveUpCpuFraction * Stage0CpuTime(p);
   }
   std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
                                                             relaxed_options, stage0_opt, progress);
@@ -330,7 +331,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // again gives the same plan. (An interrupt that comes after stage 0 returned stops the
   // fallback's solve at its first iteration, which is then handled as one during it.)
   const double fallback_cpu =
-      zero ? p.solver.max_cpu_time / kStage0CpuShare - zero->cpu_time_s : 0.0;
+      zero ? Stage0CpuTime(p) - zero->cpu_time_s : 0.0;
   if (zero && !zero->converged && zero->status != kStatusInterrupted && fallback_cpu >= 1.0 &&
       !fallback_pattern.empty()) {
     Problem fallback = p;
