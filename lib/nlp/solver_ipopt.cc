@@ -20,6 +20,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "nlp/solver.h"
 
 namespace towr {
@@ -31,6 +35,24 @@ using Clock = std::chrono::steady_clock;
 
 /// Set by RequestSolverStop (possibly from a signal handler), read at every iteration.
 volatile std::sig_atomic_t g_stop_requested = 0;
+
+/// Lets the process keep the memory it frees for reuse (glibc only; once per process).
+/// MUMPS allocates its factorization workspace anew at every factorization, tens of MB with
+/// Ipopt's `mumps_mem_percent` of 1000, above glibc's largest mmap threshold (32 MB): each
+/// iteration therefore mapped fresh pages and the kernel zeroed them on first touch
+/// (anymal_block: 329k page faults, 0.5-0.6 s of system time in a 5-6 s solve). Served from
+/// the heap and never trimmed, the same pages are reused (14k page faults, 0.05 s, 10 %
+/// more peak memory). Only where memory comes from changes, not a single result.
+void KeepFreedMemoryForReuse() {
+#if defined(__GLIBC__)
+  static const bool done = [] {
+    mallopt(M_MMAP_MAX, 0);                         // every block from the heap, no mmap
+    mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());  // never give the top back
+    return true;
+  }();
+  (void)done;
+#endif
+}
 
 bool AllFinite(const Number* v, Index n) {
   for (Index i = 0; i < n; ++i) {
@@ -226,6 +248,7 @@ SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCall
   if (options.linear_solver != "mumps")
     throw std::invalid_argument("solver.linear_solver: only 'mumps' exists in this Ipopt build");
 
+  KeepFreedMemoryForReuse();
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto& o = *app->Options();
   o.SetIntegerValue("print_level", options.print_level);
