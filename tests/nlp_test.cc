@@ -1,6 +1,9 @@
 // The NLP container and the Ipopt adapter.
 #include <gtest/gtest.h>
 #include <unistd.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <cstdlib>
@@ -71,6 +74,30 @@ TEST(Nlp, DuplicateJacobianEntriesAreSummedBySolver) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-12 * (1 + a[k])) << k;
   EXPECT_NEAR(split.x[0], merged.x[0], 1e-9);
+}
+
+// Once a solve has run, a block larger than glibc's largest mmap threshold (32 MB) comes from
+// the heap, not from a new mapping: MUMPS allocates such a workspace at every factorization,
+// and fresh mappings cost a page fault and a zeroed page for every page it touches
+// (KeepFreedMemoryForReuse in lib/nlp/solver_ipopt.cc). Not under AddressSanitizer, which
+// replaces glibc's allocator.
+TEST(Nlp, AfterASolveLargeBlocksComeFromTheHeapNotFromNewMappings) {
+#if defined(__GLIBC__) && __GLIBC_PREREQ(2, 33) && !defined(__SANITIZE_ADDRESS__)
+  SolverResult r;
+  SolveAndRecord(false, r);
+  ASSERT_TRUE(r.converged) << r.status;
+  constexpr size_t kBytes = size_t{64} << 20;
+  const size_t mapped_before = mallinfo2().hblkhd;
+  char* volatile block = static_cast<char*>(std::malloc(kBytes));
+  ASSERT_NE(block, nullptr);
+  block[0] = 1;
+  block[kBytes - 1] = 1;
+  const size_t mapped = mallinfo2().hblkhd;
+  std::free(block);
+  EXPECT_EQ(mapped, mapped_before) << "a 64 MB block was mapped with mmap";
+#else
+  GTEST_SKIP() << "glibc's allocator only";
+#endif
 }
 
 /// x0 + x1 = 1 and 0.5 <= x0^2 + x1^2 <= 4 (one row each).
