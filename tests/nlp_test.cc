@@ -3,6 +3,9 @@
 #include <unistd.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
+#if __GLIBC_PREREQ(2, 33) && !defined(__SANITIZE_ADDRESS__)
+#define TOWR_TEST_GLIBC_HEAP 1  // mallinfo2, and glibc's own allocator
+#endif
 #endif
 
 #include <algorithm>
@@ -82,7 +85,7 @@ TEST(Nlp, DuplicateJacobianEntriesAreSummedBySolver) {
 // (KeepFreedMemoryForReuse in lib/nlp/solver_ipopt.cc). Not under AddressSanitizer, which
 // replaces glibc's allocator.
 TEST(Nlp, AfterASolveLargeBlocksComeFromTheHeapNotFromNewMappings) {
-#if defined(__GLIBC__) && __GLIBC_PREREQ(2, 33) && !defined(__SANITIZE_ADDRESS__)
+#if defined(TOWR_TEST_GLIBC_HEAP)
   SolverResult r;
   SolveAndRecord(false, r);
   ASSERT_TRUE(r.converged) << r.status;

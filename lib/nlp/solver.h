@@ -72,7 +72,10 @@ struct SolverResult {
 using ProgressCallback = std::function<void(const IterationInfo&)>;
 
 /// Solves the NLP with Ipopt (the only file that includes Ipopt is solver_ipopt.cc).
-/// Throws std::invalid_argument for unsupported options.
+/// Throws std::invalid_argument for unsupported options. The first call sets glibc's allocator,
+/// for the whole process, to serve every block from the heap and never to return freed memory
+/// to the system, so that MUMPS' per-factorization workspace is reused instead of mapped and
+/// zeroed anew each iteration (docs/formulation-srbd-phase.md, "Linear solver").
 SolverResult SolveNlp(Nlp& nlp, const SolverOptions& options, const ProgressCallback& progress);
 
 /// Asks the running SolveNlp (and any later one, until ClearSolverStop) to stop at its next

@@ -40,9 +40,10 @@ volatile std::sig_atomic_t g_stop_requested = 0;
 /// MUMPS allocates its factorization workspace anew at every factorization, tens of MB with
 /// Ipopt's `mumps_mem_percent` of 1000, above glibc's largest mmap threshold (32 MB): each
 /// iteration therefore mapped fresh pages and the kernel zeroed them on first touch
-/// (anymal_block: 329k page faults, 0.5-0.6 s of system time in a 5-6 s solve). Served from
-/// the heap and never trimmed, the same pages are reused (14k page faults, 0.05 s, 10 %
-/// more peak memory). Only where memory comes from changes, not a single result.
+/// (anymal_block: 329k page faults, 0.56-0.70 s of system time in a 5.5-6.6 s solve). Served
+/// from the heap and never trimmed, the same pages are reused (15k page faults, 0.05 s, 8 %
+/// more peak memory). Only where memory comes from changes, not a single result. This sets
+/// glibc's allocator for the whole process (documented at SolveNlp in solver.h).
 void KeepFreedMemoryForReuse() {
 #if defined(__GLIBC__)
   static const bool done = [] {
