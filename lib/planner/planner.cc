@@ -55,8 +55,9 @@ constexpr double kStage0GiveUpViolation = 0.1;
 // in sessions 9-15, every one that came down to the threshold did so within 9.1 s; the one
 // known later case is this task's walk under Nehalem (iteration 145, ~28 s here by
 // extrapolation), whose plan then runs out of time in stage 1. Not applied when the third
-// would be under the 1 s that the fallback needs.
+// would be under the kStage0FallbackMinCpu that the fallback needs.
 constexpr double kStage0GiveUpCpuFraction = 2.0 / 3.0;
+constexpr double kStage0FallbackMinCpu = 1.0;  // [s] less is not worth a fallback try
 constexpr double kClearanceCutTol = 0.005;  // [m] swing penetrations that get a row
 // [m] Once a round adds clearance rows, the swings of that round and the later ones stay
 // above an upper envelope of the terrain that rises this far before every edge (Check rounds
@@ -316,7 +317,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   if (!fallback_pattern.empty()) {
     stage0_opt.give_up_iteration = std::max(kStage0GiveUpIter, Stage0Iterations(p) / 2);
     stage0_opt.give_up_violation = kStage0GiveUpViolation;
-    if ((1.0 - kStage0GiveUpCpuFraction) * Stage0CpuTime(p) >= 1.0)
+    if ((1.0 - kStage0GiveUpCpuFraction) * Stage0CpuTime(p) >= kStage0FallbackMinCpu)
       stage0_opt.give_up_cpu_time = kStage0GiveUpCpuFraction * Stage0CpuTime(p);
   }
   std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
@@ -330,9 +331,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // The result's problem then names the pattern it was planned from, so that solving it
   // again gives the same plan. (An interrupt that comes after stage 0 returned stops the
   // fallback's solve at its first iteration, which is then handled as one during it.)
-  const double fallback_cpu =
-      zero ? Stage0CpuTime(p) - zero->cpu_time_s : 0.0;
-  if (zero && !zero->converged && zero->status != kStatusInterrupted && fallback_cpu >= 1.0 &&
+  const double fallback_cpu = zero ? Stage0CpuTime(p) - zero->cpu_time_s : 0.0;
+  if (zero && !zero->converged && zero->status != kStatusInterrupted &&
+      fallback_cpu >= kStage0FallbackMinCpu &&
       !fallback_pattern.empty()) {
     Problem fallback = p;
     fallback.gait.pattern = fallback_pattern;
