@@ -21,6 +21,10 @@ void ProgressPrinter::operator()(const IterationInfo& info) {
         std::fprintf(out_, "%6s %15s %12s %10s\n", "iter", "objective", "violation", "elapsed");
         header_shown_ = true;
       }
+      if (info.stage != stage_) {  // a staged plan's next solve starts at iteration 0 again
+        stage_ = info.stage;
+        std::fprintf(out_, "-- %s\n", stage_.c_str());
+      }
       std::fprintf(out_, "%6d %15.8e %12.3e %9.2fs\n", info.iteration, info.objective,
                    info.constraint_violation, info.elapsed_s);
       std::fflush(out_);
@@ -29,7 +33,9 @@ void ProgressPrinter::operator()(const IterationInfo& info) {
       const auto now = std::chrono::steady_clock::now();
       if (line_shown_ && now - last_draw_ < kRedrawInterval) return;
       last_draw_ = now;
-      std::fprintf(out_, "\r\033[Ksolving: iteration %d, constraint violation %.2e, %.1f s",
+      const std::string name = info.stage.substr(0, info.stage.find(':'));
+      std::fprintf(out_, "\r\033[Ksolving%s%s%s: iteration %d, constraint violation %.2e, %.1f s",
+                   name.empty() ? "" : " (", name.c_str(), name.empty() ? "" : ")",
                    info.iteration, info.constraint_violation, info.elapsed_s);
       std::fflush(out_);
       line_shown_ = true;

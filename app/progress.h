@@ -3,6 +3,7 @@
 // rewritten with '\r' (compact, only on a terminal), or nothing (quiet).
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 #include "nlp/solver.h"
 
@@ -26,6 +27,7 @@ class ProgressPrinter {
   std::FILE* out_;
   bool line_shown_ = false;  ///< a compact line is on screen
   bool header_shown_ = false;
+  std::string stage_;        ///< the stage of the last verbose line (IterationInfo::stage)
   std::chrono::steady_clock::time_point last_draw_{};
 };
 

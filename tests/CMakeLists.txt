@@ -43,6 +43,14 @@ add_test(NAME e2e_reproducible_footholds_forward
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.cmake)
 set_tests_properties(e2e_reproducible_footholds_forward PROPERTIES TIMEOUT 120)
 
+# `solve -v` names each stage of the staged plan (stage 0, 1, 2) before its iterations.
+add_test(NAME e2e_verbose_stages
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/heightmap_ledge.yaml
+                 -DOUT=${CMAKE_BINARY_DIR}/e2e/verbose_stages
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_verbose_stages.cmake)
+set_tests_properties(e2e_verbose_stages PROPERTIES TIMEOUT 120)
+
 # ANYmal across TOWR's chimney (a 72 degree wall over a pit, friction 0.5) is impossible:
 # the solve must end within its time limit, exit 1, converged: false, and say so.
 add_test(NAME e2e_impossible_anymal_chimney

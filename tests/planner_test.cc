@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "output/trajectory.h"
+#include "planner/formulation_plans.h"
 #include "planner/planner.h"
 #include "problem/problem.h"
 #include "problem/problem_loader.h"
@@ -45,6 +48,43 @@ TEST(PlanSrbdPhase, LaterStagesCentreTheSwitchWindowsOnStageOnesTiming) {
   const double most = LargestSwitchMove(r);
   EXPECT_GT(most, window + 1e-3);
   EXPECT_LE(most, 2 * window + 1e-6);
+}
+
+// Every iteration reported to the progress callback names the solve of the staged plan it
+// belongs to (IterationInfo::stage; `solve -v` prints a line at each change): on the ledge
+// height map stage 0 (smoothed terrain), stage 1 and stage 2 run once each, in this order,
+// each from iteration 0, and their last iterations add up to the summary's count.
+TEST(PlanSrbdPhase, ProgressNamesTheStageOfEveryIteration) {
+  const Problem p = LoadProblem(kProblems + "heightmap_ledge.yaml");
+  std::vector<std::pair<std::string, int>> solves;  // label, last iteration
+  const PlanResult r = Plan(p, [&](const IterationInfo& info) {
+    if (solves.empty() || solves.back().first != info.stage) {
+      EXPECT_EQ(info.iteration, 0) << info.stage;
+      solves.emplace_back(info.stage, info.iteration);
+    }
+    solves.back().second = info.iteration;
+  });
+  ASSERT_TRUE(r.summary.converged) << r.summary.message;
+  ASSERT_EQ(solves.size(), 3u);
+  EXPECT_EQ(solves[0].first, "stage 0: smoothed terrain, gait 'walk'");
+  EXPECT_EQ(solves[1].first, "stage 1: real terrain, without swing clearance");
+  EXPECT_EQ(solves[2].first, "stage 2: with swing clearance");
+  EXPECT_EQ(solves[0].second + solves[1].second + solves[2].second, r.summary.iterations);
+}
+
+TEST(PlanSrbdPhase, CheckRoundLabelSaysWhatFailedAndWhatIsAdded) {
+  VerifyReport check;
+  check.max_penetration = 0.108;
+  check.max_range_of_motion_violation = 0.0504;
+  check.lin_residual_rms = 0.48;
+  check.ang_residual_rms = 3.004;
+  EXPECT_EQ(CheckRoundLabel(0, check, 0, 0, 9),
+            "check round 1: penetration 10.8 cm -> 9 swing-clearance rows");
+  EXPECT_EQ(CheckRoundLabel(1, check, 11, 0, 4),
+            "check round 2: penetration 10.8 cm -> 4 swing-clearance rows; range of motion "
+            "5.0 cm out -> 11 rows");
+  EXPECT_EQ(CheckRoundLabel(3, check, 0, 17, 0),
+            "check round 4: dynamics residual RMS 0.48 m/s^2, 3.00 rad/s^2 -> 17 banded rows");
 }
 
 }  // namespace

@@ -54,6 +54,10 @@ struct IterationInfo {
   double objective = 0;
   double constraint_violation = 0;  ///< [-] Ipopt's inf_pr
   double elapsed_s = 0;             ///< [s] wall time since the start of the solve
+  /// Which solve of a staged plan this iteration belongs to, e.g. "stage 1: real terrain,
+  /// without swing clearance" (set by the planner, empty for a single solve). The part
+  /// before the first ':' is a short name ("stage 1", "check round 2").
+  std::string stage;
 };
 
 struct SolverResult {

@@ -2,7 +2,10 @@
 // One Plan function per formulation; Plan() (planner.cc) dispatches on problem.formulation.
 #include <functional>
 
+#include <string>
+
 #include "planner/planner.h"
+#include "verify/verify.h"
 
 namespace towr {
 
@@ -30,5 +33,12 @@ SolverResult SolveTask(Nlp& nlp, const SolverOptions& options, const ProgressCal
 void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
                 const std::function<Trajectory(const Eigen::VectorXd&, double)>& sample,
                 const VerifyReport* check = nullptr);
+
+/// The progress label of check round `round` (0-based; IterationInfo::stage): which checks
+/// of `check` failed and how many rows of each kind the round adds (range of motion, banded
+/// dynamics, swing clearance), e.g. "check round 1: penetration 10.8 cm -> 9 swing-clearance
+/// rows"; a kind that adds no row is left out.
+std::string CheckRoundLabel(int round, const VerifyReport& check, size_t range_of_motion_rows,
+                            size_t dynamics_rows, size_t clearance_rows);
 
 }  // namespace towr

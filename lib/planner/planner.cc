@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "formulations/srbd_phase/srbd_constraints.h"
@@ -81,6 +82,16 @@ void ApplyBounds(Nlp& nlp, const std::vector<VariableBound>& bounds) {
   for (const VariableBound& b : bounds) nlp.SetVariableBounds(b.var, b.lo, b.hi);
 }
 
+/// `progress` with every iteration labelled as one of solve `stage` (IterationInfo::stage).
+ProgressCallback Staged(const ProgressCallback& progress, std::string stage) {
+  if (!progress) return nullptr;
+  return [progress, stage = std::move(stage)](const IterationInfo& info) {
+    IterationInfo labelled = info;
+    labelled.stage = stage;
+    progress(labelled);
+  };
+}
+
 /// Appends the values of `add` not yet in `to`. The scans compute a time the same way each
 /// round, so a round that fails where the previous one did yields the identical value, which
 /// must not become a second, identical row.
@@ -122,6 +133,32 @@ std::string ExplainStatus(const std::string& status) {
   return "";
 }
 }  // namespace
+
+std::string CheckRoundLabel(int round, const VerifyReport& check, size_t rom, size_t dyn,
+                       size_t clearance) {
+  std::string label = "check round " + std::to_string(round + 1) + ":";
+  char part[96];
+  const char* sep = " ";
+  if (clearance > 0) {
+    std::snprintf(part, sizeof part, "%spenetration %.1f cm -> %zu swing-clearance rows", sep,
+                  100 * check.max_penetration, clearance);
+    label += part;
+    sep = "; ";
+  }
+  if (rom > 0) {
+    std::snprintf(part, sizeof part, "%srange of motion %.1f cm out -> %zu rows", sep,
+                  100 * check.max_range_of_motion_violation, rom);
+    label += part;
+    sep = "; ";
+  }
+  if (dyn > 0) {
+    std::snprintf(part, sizeof part,
+                  "%sdynamics residual RMS %.2f m/s^2, %.2f rad/s^2 -> %zu banded rows", sep,
+                  check.lin_residual_rms, check.ang_residual_rms, dyn);
+    label += part;
+  }
+  return label;
+}
 
 VerifyReport VerifyPlan(const Problem& problem, const Trajectory& trajectory) {
   auto terrain = MakeTerrain(problem.terrain);
@@ -301,7 +338,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // (biped_run_stairs' first check round: 809; the task takes 21 iterations in all without
   // the fall-back). docs/formulation-srbd-phase.md, "Barrier strategy".
   opt.never_monotone_mu = true;
-  auto solve = [&](Nlp& nlp) { return SolveTask(nlp, opt, progress, p); };
+  auto solve = [&](Nlp& nlp, const std::string& stage) {
+    return SolveTask(nlp, opt, Staged(progress, stage), p);
+  };
 
   // Stage 1 without the swing-clearance rows: they make the feasible set of a swing over an
   // edge narrow and kinked, which traps Ipopt far from a motion. Stage 2 adds them and starts
@@ -321,7 +360,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       stage0_opt.give_up_cpu_time = kStage0GiveUpCpuFraction * Stage0CpuTime(p);
   }
   std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
-                                                            relaxed_options, stage0_opt, progress);
+                                                            relaxed_options, stage0_opt,
+                                                            Staged(progress, "stage 0: smoothed terrain, gait '" + p.gait.pattern + "'"));
   // With the step timing optimized, the gait is the solver's to change, but each foot keeps
   // its phases in their order, and from a walk the solver has not been seen to make two
   // feet swing together (the sweep's gap goals at x = 1.8 need a leap of the hind pair).
@@ -344,7 +384,10 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     fallback_opt.max_cpu_time = fallback_cpu;  // the two stage 0s share max_cpu_time / 2
     std::optional<SolverResult> second =
         SolveOnSmoothedTerrain(fallback, *terrain, fallback_schedule, relaxed_options,
-                               fallback_opt, progress, kStage0FallbackShare);
+                               fallback_opt,
+                               Staged(progress, "stage 0: smoothed terrain, fallback gait '" +
+                                                    fallback_pattern + "'"),
+                               kStage0FallbackShare);
     if (second && second->converged) {
       result.planner_note = "stage 0 from gait '" + p.gait.pattern +
                             "' did not converge on the smoothed terrain; planned from '" +
@@ -379,7 +422,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // An interrupt during stage 0 ends the solve there (reported as interrupted; the written
   // iterate is then one of the smoothed-terrain problem).
   const bool stopped = zero && zero->status == kStatusInterrupted;
-  SolverResult first = stopped ? *zero : solve(relaxed.nlp());
+  SolverResult first =
+      stopped ? *zero : solve(relaxed.nlp(), "stage 1: real terrain, without swing clearance");
   if (zero && !stopped) AddEffort(first, *zero);
   // Default options: no swing-ends rows; measured, they do not make the benchmark set
   // better as a whole (docs/formulation-srbd-phase.md).
@@ -431,7 +475,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   if (!out_of_time && full_options.swing_clearance &&
       (!first.converged || first_violation > opt.constr_viol_tol)) {
     opt = Remaining(opt, p, first);
-    result.solver = solve(full.nlp());
+    result.solver = solve(full.nlp(), "stage 2: with swing clearance");
     AddEffort(result.solver, first);
   } else {
     result.solver.max_violation = first_violation;
@@ -482,6 +526,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
              round_options.extra_clearance.size();
     };
     const size_t rows_before = extra_rows();
+    const size_t rom_before = round_options.extra_range_of_motion.size();
+    const size_t dyn_before = round_options.extra_dynamics.size();
+    const size_t clearance_before = round_options.extra_clearance.size();
     AppendMissing(round_options.extra_range_of_motion, rom_cuts);
     AppendMissing(round_options.extra_dynamics, dyn_cuts);
     AppendMissing(round_options.extra_clearance, clearance_cuts);
@@ -497,7 +544,11 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     ApplyBounds(next.nlp(), even_ground);
     next.nlp().SetInitialGuess(result.solver.x);
     opt = Remaining(opt, p, result.solver);
-    SolverResult r = solve(next.nlp());
+    SolverResult r = solve(
+        next.nlp(),
+        CheckRoundLabel(round, *check, round_options.extra_range_of_motion.size() - rom_before,
+                   round_options.extra_dynamics.size() - dyn_before,
+                   round_options.extra_clearance.size() - clearance_before));
     if (!r.converged && r.status != kStatusInterrupted) {
       AddEffort(result.solver, r);  // the time spent counts; the plan stays the one checked
       break;
