@@ -78,13 +78,15 @@ TEST(PlanSrbdPhase, CheckRoundLabelSaysWhatFailedAndWhatIsAdded) {
   check.max_range_of_motion_violation = 0.0504;
   check.lin_residual_rms = 0.48;
   check.ang_residual_rms = 3.004;
+  // Arguments: range-of-motion instants, dynamics instants, clearance points.
   EXPECT_EQ(CheckRoundLabel(0, check, 0, 0, 9),
-            "check round 1: penetration 10.8 cm -> 9 swing-clearance rows");
+            "check round 1: penetration 10.8 cm -> 9 clearance points");
   EXPECT_EQ(CheckRoundLabel(1, check, 11, 0, 4),
-            "check round 2: penetration 10.8 cm -> 4 swing-clearance rows; range of motion "
-            "5.0 cm out -> 11 rows");
+            "check round 2: penetration 10.8 cm -> 4 clearance points; range of motion 5.0 cm "
+            "out -> 11 box instants");
   EXPECT_EQ(CheckRoundLabel(3, check, 0, 17, 0),
-            "check round 4: dynamics residual RMS 0.48 m/s^2, 3.00 rad/s^2 -> 17 banded rows");
+            "check round 4: dynamics residual RMS 0.480 m/s^2, 3.004 rad/s^2 -> 17 band "
+            "instants");
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #pragma once
 // One Plan function per formulation; Plan() (planner.cc) dispatches on problem.formulation.
 #include <functional>
-
 #include <string>
 
 #include "planner/planner.h"
@@ -35,10 +34,11 @@ void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
                 const VerifyReport* check = nullptr);
 
 /// The progress label of check round `round` (0-based; IterationInfo::stage): which checks
-/// of `check` failed and how many rows of each kind the round adds (range of motion, banded
-/// dynamics, swing clearance), e.g. "check round 1: penetration 10.8 cm -> 9 swing-clearance
-/// rows"; a kind that adds no row is left out.
-std::string CheckRoundLabel(int round, const VerifyReport& check, size_t range_of_motion_rows,
-                            size_t dynamics_rows, size_t clearance_rows);
+/// of `check` failed and what the round adds for each: swing-clearance points (one row
+/// each), range-of-motion instants (a foot's box at a time: three rows) and banded dynamics
+/// instants (six rows), e.g. "check round 1: penetration 10.8 cm -> 9 clearance points"; a
+/// kind that adds nothing is left out.
+std::string CheckRoundLabel(int round, const VerifyReport& check, size_t range_of_motion_instants,
+                            size_t dynamics_instants, size_t clearance_points);
 
 }  // namespace towr

@@ -134,27 +134,27 @@ std::string ExplainStatus(const std::string& status) {
 }
 }  // namespace
 
-std::string CheckRoundLabel(int round, const VerifyReport& check, size_t rom, size_t dyn,
-                       size_t clearance) {
+std::string CheckRoundLabel(int round, const VerifyReport& check, size_t range_of_motion_instants,
+                            size_t dynamics_instants, size_t clearance_points) {
   std::string label = "check round " + std::to_string(round + 1) + ":";
   char part[96];
   const char* sep = " ";
-  if (clearance > 0) {
-    std::snprintf(part, sizeof part, "%spenetration %.1f cm -> %zu swing-clearance rows", sep,
-                  100 * check.max_penetration, clearance);
+  if (clearance_points > 0) {
+    std::snprintf(part, sizeof part, "%spenetration %.1f cm -> %zu clearance points", sep,
+                  100 * check.max_penetration, clearance_points);
     label += part;
     sep = "; ";
   }
-  if (rom > 0) {
-    std::snprintf(part, sizeof part, "%srange of motion %.1f cm out -> %zu rows", sep,
-                  100 * check.max_range_of_motion_violation, rom);
+  if (range_of_motion_instants > 0) {
+    std::snprintf(part, sizeof part, "%srange of motion %.1f cm out -> %zu box instants", sep,
+                  100 * check.max_range_of_motion_violation, range_of_motion_instants);
     label += part;
     sep = "; ";
   }
-  if (dyn > 0) {
+  if (dynamics_instants > 0) {
     std::snprintf(part, sizeof part,
-                  "%sdynamics residual RMS %.2f m/s^2, %.2f rad/s^2 -> %zu banded rows", sep,
-                  check.lin_residual_rms, check.ang_residual_rms, dyn);
+                  "%sdynamics residual RMS %.3f m/s^2, %.3f rad/s^2 -> %zu band instants", sep,
+                  check.lin_residual_rms, check.ang_residual_rms, dynamics_instants);
     label += part;
   }
   return label;
@@ -359,9 +359,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     if ((1.0 - kStage0GiveUpCpuFraction) * Stage0CpuTime(p) >= kStage0FallbackMinCpu)
       stage0_opt.give_up_cpu_time = kStage0GiveUpCpuFraction * Stage0CpuTime(p);
   }
-  std::optional<SolverResult> zero = SolveOnSmoothedTerrain(p, *terrain, schedule,
-                                                            relaxed_options, stage0_opt,
-                                                            Staged(progress, "stage 0: smoothed terrain, gait '" + p.gait.pattern + "'"));
+  std::optional<SolverResult> zero = SolveOnSmoothedTerrain(
+      p, *terrain, schedule, relaxed_options, stage0_opt,
+      Staged(progress, "stage 0: smoothed terrain, gait '" + p.gait.pattern + "'"));
   // With the step timing optimized, the gait is the solver's to change, but each foot keeps
   // its phases in their order, and from a walk the solver has not been seen to make two
   // feet swing together (the sweep's gap goals at x = 1.8 need a leap of the hind pair).
