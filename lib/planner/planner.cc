@@ -94,11 +94,13 @@ ProgressCallback Staged(const ProgressCallback& progress, std::string stage) {
 
 /// Appends the values of `add` not yet in `to`. The scans compute a time the same way each
 /// round, so a round that fails where the previous one did yields the identical value, which
-/// must not become a second, identical row.
+/// must not become a second, identical row. Returns how many it appended.
 template <class T>
-void AppendMissing(std::vector<T>& to, const std::vector<T>& add) {
+size_t AppendMissing(std::vector<T>& to, const std::vector<T>& add) {
+  const size_t before = to.size();
   for (const T& a : add)
     if (std::find(to.begin(), to.end(), a) == to.end()) to.push_back(a);
+  return to.size() - before;
 }
 
 /// Adds the effort of `from` (iterations and times) to `to`: a plan's numbers are those of
@@ -521,22 +523,14 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     if (p.solver.max_cpu_time - result.solver.cpu_time_s < 1.0 ||
         p.solver.max_iter - result.solver.iterations < 1)
       break;
-    auto extra_rows = [&] {
-      return round_options.extra_range_of_motion.size() + round_options.extra_dynamics.size() +
-             round_options.extra_clearance.size();
-    };
-    const size_t rows_before = extra_rows();
-    const size_t rom_before = round_options.extra_range_of_motion.size();
-    const size_t dyn_before = round_options.extra_dynamics.size();
-    const size_t clearance_before = round_options.extra_clearance.size();
-    AppendMissing(round_options.extra_range_of_motion, rom_cuts);
-    AppendMissing(round_options.extra_dynamics, dyn_cuts);
-    AppendMissing(round_options.extra_clearance, clearance_cuts);
+    const size_t rom_added = AppendMissing(round_options.extra_range_of_motion, rom_cuts);
+    const size_t dyn_added = AppendMissing(round_options.extra_dynamics, dyn_cuts);
+    const size_t clearance_added = AppendMissing(round_options.extra_clearance, clearance_cuts);
     if (!clearance_cuts.empty()) {
       round_options.swing_envelope = SwingEnvelope::kDilated;
       round_options.swing_envelope_dilation = kRoundEnvelopeDilation;
     }
-    if (extra_rows() == rows_before)
+    if (rom_added + dyn_added + clearance_added == 0)
       break;  // nothing new to add: the same problem again would end the same way
     rounds.push_back(
         std::make_unique<SrbdPhaseFormulation>(p, *terrain, later_schedule, round_options));
@@ -545,10 +539,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     next.nlp().SetInitialGuess(result.solver.x);
     opt = Remaining(opt, p, result.solver);
     SolverResult r = solve(
-        next.nlp(),
-        CheckRoundLabel(round, *check, round_options.extra_range_of_motion.size() - rom_before,
-                   round_options.extra_dynamics.size() - dyn_before,
-                   round_options.extra_clearance.size() - clearance_before));
+        next.nlp(), CheckRoundLabel(round, *check, rom_added, dyn_added, clearance_added));
     if (!r.converged && r.status != kStatusInterrupted) {
       AddEffort(result.solver, r);  // the time spent counts; the plan stays the one checked
       break;
