@@ -33,9 +33,10 @@ void ProgressPrinter::operator()(const IterationInfo& info) {
       const auto now = std::chrono::steady_clock::now();
       if (line_shown_ && now - last_draw_ < kRedrawInterval) return;
       last_draw_ = now;
-      const std::string name = info.stage.substr(0, info.stage.find(':'));
-      std::fprintf(out_, "\r\033[Ksolving%s%s%s: iteration %d, constraint violation %.2e, %.1f s",
-                   name.empty() ? "" : " (", name.c_str(), name.empty() ? "" : ")",
+      const std::string_view name = info.stage.substr(0, info.stage.find(':'));
+      std::fprintf(out_, "\r\033[Ksolving%s%.*s%s: iteration %d, constraint violation %.2e, %.1f s",
+                   name.empty() ? "" : " (", static_cast<int>(name.size()), name.data(),
+                   name.empty() ? "" : ")",
                    info.iteration, info.constraint_violation, info.elapsed_s);
       std::fflush(out_);
       line_shown_ = true;

@@ -1,6 +1,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include <Eigen/Dense>
 
@@ -56,8 +57,9 @@ struct IterationInfo {
   double elapsed_s = 0;             ///< [s] wall time since the start of the solve
   /// Which solve of a staged plan this iteration belongs to, e.g. "stage 1: real terrain,
   /// without swing clearance" (set by the planner, empty for a single solve). The part
-  /// before the first ':' is a short name ("stage 1", "check round 2").
-  std::string stage;
+  /// before the first ':' is a short name ("stage 1", "check round 2"). A view of the
+  /// planner's label, valid during the callback only (copy it to keep it).
+  std::string_view stage;
 };
 
 struct SolverResult {

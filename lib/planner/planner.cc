@@ -82,7 +82,8 @@ void ApplyBounds(Nlp& nlp, const std::vector<VariableBound>& bounds) {
   for (const VariableBound& b : bounds) nlp.SetVariableBounds(b.var, b.lo, b.hi);
 }
 
-/// `progress` with every iteration labelled as one of solve `stage` (IterationInfo::stage).
+/// `progress` with every iteration labelled as one of solve `stage` (IterationInfo::stage,
+/// a view of the label this callback owns).
 ProgressCallback Staged(const ProgressCallback& progress, std::string stage) {
   if (!progress) return nullptr;
   return [progress, stage = std::move(stage)](const IterationInfo& info) {
