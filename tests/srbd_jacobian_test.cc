@@ -217,6 +217,53 @@ TEST(SrbdReschedule, MovedTimingIsTheCentreOfTheNewWindow) {
                   << ": analytic " << m.analytic << " numeric " << m.numeric;
 }
 
+/// Options::switch_time_window_share (the planner's later stages: kLaterSwitchWindowShare)
+/// narrows every switch time's window about the same schedule time, and with it the phases a
+/// row's instant can fall in: fewer Jacobian entries, the same rows and variables, the
+/// pattern held and the derivatives right inside the narrower bounds.
+TEST(SrbdReschedule, WindowShareNarrowsTheSwitchTimesAndThePattern) {
+  const Problem problem = testing::TestProblem("hyq", TerrainType::kBlock, 1.6, 1.2, "walk", 2,
+                                               true);
+  const auto terrain = MakeTerrain(problem.terrain);
+  SrbdPhaseFormulation::Options half = AllConstraints();
+  half.switch_time_window_share = 0.5;
+  SrbdPhaseFormulation a(problem, *terrain, problem.gait.phases, AllConstraints());
+  SrbdPhaseFormulation b(problem, *terrain, problem.gait.phases, half);
+  ASSERT_EQ(b.nlp().n_variables(), a.nlp().n_variables());
+  ASSERT_EQ(b.nlp().n_constraints(), a.nlp().n_constraints());
+  EXPECT_LT(b.nlp().n_jacobian_nonzeros(), a.nlp().n_jacobian_nonzeros());
+  Eigen::VectorXd lo_a, hi_a, lo_b, hi_b;
+  a.nlp().VariableBounds(lo_a, hi_a);
+  b.nlp().VariableBounds(lo_b, hi_b);
+  const Eigen::VectorXd x0 = a.nlp().InitialGuess();
+  const double window = 0.5 * problem.gait.switch_time_window;
+  int timing = 0, narrower = 0;
+  for (const VariableSet& v : a.nlp().variables()) {
+    const bool is_timing = v.name.rfind("switch_times_", 0) == 0;
+    for (int k = 0; k < v.size(); ++k) {
+      const int i = v.offset + k;
+      if (!is_timing) {
+        EXPECT_EQ(lo_b[i], lo_a[i]) << v.name;
+        EXPECT_EQ(hi_b[i], hi_a[i]) << v.name;
+        continue;
+      }
+      ++timing;
+      EXPECT_GE(lo_b[i], std::max(lo_a[i], x0[i] - window) - 1e-12) << v.name << " " << k;
+      EXPECT_LE(hi_b[i], std::min(hi_a[i], x0[i] + window) + 1e-12) << v.name << " " << k;
+      EXPECT_LE(lo_b[i], x0[i]);
+      EXPECT_GE(hi_b[i], x0[i]);
+      if (hi_b[i] - lo_b[i] < hi_a[i] - lo_a[i] - 1e-9) ++narrower;
+    }
+  }
+  ASSERT_GT(timing, 0);
+  EXPECT_EQ(narrower, timing);
+  const Eigen::VectorXd x = RandomPoint(b.nlp(), 12);
+  ExpectPatternAt(b.nlp(), x);
+  for (const auto& m : CheckJacobian(b.nlp(), x, 1e-6))
+    ADD_FAILURE() << m.constraint << " row " << m.row << " / " << m.variable << " col " << m.col
+                  << ": analytic " << m.analytic << " numeric " << m.numeric;
+}
+
 /// The checker itself must catch a wrong Jacobian.
 class WrongConstraint : public ConstraintSet {
  public:
