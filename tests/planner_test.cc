@@ -33,10 +33,10 @@ double LargestSwitchMove(const PlanResult& r) {
 }
 
 // Stage 2 and the check rounds centre each switch time's window on where stage 1 put it
-// (docs/formulation-srbd-phase.md, "Staged solve"): a switch may end up to twice
-// gait.switch_time_window from the initial gait. On the gait's own windows none could be
-// more than one window away. anymal_gap with a 0.05 s window (session 13: 47 iterations; its
-// largest move is 0.062 s; with 0.1 s it now moves 0.069 s at most) shows the difference;
+// (docs/formulation-srbd-phase.md, "Staged solve"): a switch may end up to window +
+// LaterSwitchTimeWindow(window) from the initial gait (twice a window of 0.25 s or less).
+// On the gait's own windows none could be more than one window away. anymal_gap with a
+// 0.05 s window shows the difference (session 18: 48 iterations, largest move 0.056 s);
 // with the later stages built on the initial schedule this fails.
 TEST(PlanSrbdPhase, LaterStagesCentreTheSwitchWindowsOnStageOnesTiming) {
   const double window = 0.05;
@@ -47,7 +47,17 @@ TEST(PlanSrbdPhase, LaterStagesCentreTheSwitchWindowsOnStageOnesTiming) {
   EXPECT_TRUE(r.verify.passed) << r.summary.message;
   const double most = LargestSwitchMove(r);
   EXPECT_GT(most, window + 1e-3);
-  EXPECT_LE(most, 2 * window + 1e-6);
+  EXPECT_LE(most, window + LaterSwitchTimeWindow(window) + 1e-6);
+}
+
+// The later stages' window: half of a wide one, at least 0.25 s, never more than the
+// problem's own.
+TEST(PlanSrbdPhase, LaterSwitchTimeWindowIsHalfOfAWideWindow) {
+  EXPECT_DOUBLE_EQ(LaterSwitchTimeWindow(0.5), 0.25);
+  EXPECT_DOUBLE_EQ(LaterSwitchTimeWindow(1.0), 0.5);
+  EXPECT_DOUBLE_EQ(LaterSwitchTimeWindow(0.4), 0.25);
+  EXPECT_DOUBLE_EQ(LaterSwitchTimeWindow(0.25), 0.25);
+  EXPECT_DOUBLE_EQ(LaterSwitchTimeWindow(0.05), 0.05);
 }
 
 // Every iteration reported to the progress callback names the solve of the staged plan it

@@ -68,6 +68,12 @@ constexpr double kRoundEnvelopeDilation = 0.03;
 // (a slope, a hill, the chimney walls of slope 3) is the envelope itself, a steeper one or a
 // step gets a ramp of this slope in front of it (EnvelopeTerrain::SlopeLimited).
 constexpr double kSwingEnvelopeSlope = 5.0;
+// Stage 2's and the check rounds' switch-time window (LaterSwitchTimeWindow): this share of
+// gait.switch_time_window, but not below kLaterSwitchWindowMin [s]: a narrow window is kept
+// whole (anymal_block with a 0.05 s window passed in 212 iterations with the whole window in
+// stage 2, and failed with half of it, 394 iterations).
+constexpr double kLaterSwitchWindowShare = 0.5;
+constexpr double kLaterSwitchWindowMin = 0.25;
 // Consecutive feasible iterates after which a solve of a feasibility problem (srbd_phase: no
 // objective, so a plan that meets every row and bound is a solution) ends even if Ipopt's
 // multipliers have not settled (SolverOptions::feasible_iterations; 15 is Ipopt's default
@@ -319,6 +325,10 @@ std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terra
   return SolveTask(stage0.nlp(), opt, progress, p);
 }
 
+double LaterSwitchTimeWindow(double window) {
+  return std::min(window, std::max(kLaterSwitchWindowShare * window, kLaterSwitchWindowMin));
+}
+
 PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   std::unique_ptr<Terrain> checked = CheckedTerrain(input);
   switch (input.formulation) {
@@ -455,6 +465,15 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // the pattern move), so the stage-1 plan is a point of the new problem. Measured in
   // session 10 (docs/formulation-srbd-phase.md, "Staged solve").
   const ContactSchedule later_schedule = first.converged ? relaxed.Schedule(first.x) : schedule;
+  // From a converged stage-1 plan each switch moves within LaterSwitchTimeWindow (half the
+  // window, at least 0.25 s): a time sample can then fall in fewer phases, so the rows touch
+  // fewer nodes (PhaseSpline::PossibleNodes) and MUMPS factors a sparser matrix. Measured in
+  // session 18 (docs/formulation-srbd-phase.md, "Staged solve"): stage 2's Jacobian 9-16 %
+  // smaller (anymal_block 171.0k -> 144.6k entries), the same passes on the four sets in
+  // 11319 -> 10929 iterations.
+  if (first.converged && p.gait.optimize_timing)
+    full_options.switch_time_window_share =
+        LaterSwitchTimeWindow(p.gait.switch_time_window) / p.gait.switch_time_window;
   SrbdPhaseFormulation full(p, *terrain, later_schedule, full_options);
   // Whether the stage-1 plan already solves the full problem, judged on its rows and its
   // own bounds (the even-ground bounds below are a choice of the planner for the later

@@ -22,6 +22,13 @@ struct PlanResult {
   std::string planner_note;
 };
 
+/// [s] With optimize_timing, stage 2 and the check rounds that start from a converged
+/// stage-1 plan keep each switch time within this of where stage 1 put it: half of
+/// gait.switch_time_window, but no less than 0.25 s (nor more than the window itself), so
+/// the default 0.5 s gives 0.25 s and a window of 0.25 s or less is kept whole. A final
+/// switch is then at most window + LaterSwitchTimeWindow(window) from the initial gait.
+double LaterSwitchTimeWindow(double window);
+
 /// Checks what Plan() would reject before solving: the formulation must be implemented and
 /// the terrain buildable; the gait must resolve. Throws InputError otherwise.
 void CheckPlannable(const Problem& problem);
