@@ -7,11 +7,13 @@
 #include <utility>
 #include <vector>
 
+#include "formulations/srbd_phase/srbd_phase.h"
 #include "output/trajectory.h"
 #include "planner/formulation_plans.h"
 #include "planner/planner.h"
 #include "problem/problem.h"
 #include "problem/problem_loader.h"
+#include "terrain/terrain.h"
 
 namespace towr {
 namespace {
@@ -48,6 +50,40 @@ TEST(PlanSrbdPhase, LaterStagesCentreTheSwitchWindowsOnStageOnesTiming) {
   const double most = LargestSwitchMove(r);
   EXPECT_GT(most, window + 1e-3);
   EXPECT_LE(most, window + LaterSwitchTimeWindow(window) + 1e-6);
+}
+
+/// The plan's own timing as a schedule (each foot's phases in order).
+ContactSchedule PlannedSchedule(const PlanResult& r) {
+  ContactSchedule s(r.trajectory.foot_names.size());
+  for (const PhaseRecord& phase : r.trajectory.phases) {
+    FootPhases& f = s.at(phase.foot);
+    if (phase.index == 0) f.contact_at_start = phase.contact;
+    if (static_cast<int>(f.durations.size()) <= phase.index) f.durations.resize(phase.index + 1);
+    f.durations[phase.index] = phase.t_end - phase.t_start;
+  }
+  return s;
+}
+
+// The planner builds stage 2 with the narrower window: anymal_gap (default 0.5 s window,
+// ends in stage 2) reports the Jacobian of a formulation with the later window on its
+// timing, not that of the whole window (session 18: 144.0k against 171.1k entries). Both
+// are built here on the final plan's timing, which is near stage 1's.
+TEST(PlanSrbdPhase, StageTwoIsBuiltWithTheLaterWindow) {
+  const Problem p = LoadProblem(kProblems + "anymal_gap.yaml");
+  const PlanResult r = Plan(p);
+  ASSERT_TRUE(r.summary.converged) << r.summary.message;
+  const auto terrain = MakeTerrain(r.problem.terrain);
+  const ContactSchedule timing = PlannedSchedule(r);
+  SrbdPhaseFormulation::Options whole, later;
+  later.switch_time_window_share =
+      LaterSwitchTimeWindow(p.gait.switch_time_window) / p.gait.switch_time_window;
+  ASSERT_LT(later.switch_time_window_share, 1.0);
+  const int n_whole = SrbdPhaseFormulation(r.problem, *terrain, timing, whole)
+                          .nlp().n_jacobian_nonzeros();
+  const int n_later = SrbdPhaseFormulation(r.problem, *terrain, timing, later)
+                          .nlp().n_jacobian_nonzeros();
+  EXPECT_LT(n_later, 0.95 * n_whole);
+  EXPECT_NEAR(r.n_jacobian_nonzeros, n_later, 0.02 * n_later);
 }
 
 // The later stages' window: half of a wide one, at least 0.25 s, never more than the

@@ -217,8 +217,8 @@ TEST(SrbdReschedule, MovedTimingIsTheCentreOfTheNewWindow) {
                   << ": analytic " << m.analytic << " numeric " << m.numeric;
 }
 
-/// Options::switch_time_window_share (the planner's later stages: kLaterSwitchWindowShare)
-/// narrows every switch time's window about the same schedule time, and with it the phases a
+/// Options::switch_time_window_share (the planner's later stages: LaterSwitchTimeWindow over
+/// the window) narrows every switch time's window about the same schedule time, and with it the phases a
 /// row's instant can fall in: fewer Jacobian entries, the same rows and variables, the
 /// pattern held and the derivatives right inside the narrower bounds.
 TEST(SrbdReschedule, WindowShareNarrowsTheSwitchTimesAndThePattern) {
@@ -248,8 +248,10 @@ TEST(SrbdReschedule, WindowShareNarrowsTheSwitchTimesAndThePattern) {
         continue;
       }
       ++timing;
-      EXPECT_GE(lo_b[i], std::max(lo_a[i], x0[i] - window) - 1e-12) << v.name << " " << k;
-      EXPECT_LE(hi_b[i], std::min(hi_a[i], x0[i] + window) + 1e-12) << v.name << " " << k;
+      // The duration bounds cut both windows alike, so the narrow one is the wide one cut at
+      // x0 -+ window.
+      EXPECT_NEAR(lo_b[i], std::max(lo_a[i], x0[i] - window), 1e-12) << v.name << " " << k;
+      EXPECT_NEAR(hi_b[i], std::min(hi_a[i], x0[i] + window), 1e-12) << v.name << " " << k;
       EXPECT_LE(lo_b[i], x0[i]);
       EXPECT_GE(hi_b[i], x0[i]);
       if (hi_b[i] - lo_b[i] < hi_a[i] - lo_a[i] - 1e-9) ++narrower;

@@ -69,8 +69,8 @@ constexpr double kRoundEnvelopeDilation = 0.03;
 // step gets a ramp of this slope in front of it (EnvelopeTerrain::SlopeLimited).
 constexpr double kSwingEnvelopeSlope = 5.0;
 // Stage 2's and the check rounds' switch-time window (LaterSwitchTimeWindow): this share of
-// gait.switch_time_window, but not below kLaterSwitchWindowMin [s]: a narrow window is kept
-// whole (anymal_block with a 0.05 s window passed in 212 iterations with the whole window in
+// gait.switch_time_window, but not below kLaterSwitchWindowMin [s] nor above the window
+// itself, so a window of kLaterSwitchWindowMin or less is kept whole (anymal_block with a 0.05 s window passed in 212 iterations with the whole window in
 // stage 2, and failed with half of it, 394 iterations).
 constexpr double kLaterSwitchWindowShare = 0.5;
 constexpr double kLaterSwitchWindowMin = 0.25;
@@ -458,9 +458,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       full_options.swing_clearance ? SwingEnvelope::kSlopeLimited : SwingEnvelope::kNone;
   full_options.swing_envelope_slope = kSwingEnvelopeSlope;
   // Stage 2 and the check rounds take the converged stage-1 plan's timing as their initial
-  // schedule (with fixed timing it is the gait's): each switch time may move within
-  // switch_time_window of where stage 1 put it (not of the gait's initial time, whose window
-  // stage 1 may have used up on one side), and the swing range-of-motion samples sit in the
+  // schedule (with fixed timing it is the gait's): each switch time's window is centred on
+  // where stage 1 put it (not on the gait's initial time, whose window stage 1 may have used
+  // up on one side), and the swing range-of-motion samples sit in the
   // swings of the plan they start from. The variables are the same (only their bounds and
   // the pattern move), so the stage-1 plan is a point of the new problem. Measured in
   // session 10 (docs/formulation-srbd-phase.md, "Staged solve").
