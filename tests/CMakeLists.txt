@@ -10,15 +10,21 @@ target_compile_definitions(unit_tests PRIVATE
 add_dependencies(unit_tests towr-cli)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# End-to-end test e2e_<name>: tests/<script>.cmake runs the CLI on a problem file into
+# e2e/<name> of the build tree; further arguments are test properties (e.g. ENVIRONMENT).
+function(towr_e2e_script name script problem timeout)
+  add_test(NAME e2e_${name}
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli> -DPROBLEM=${problem}
+                   -DOUT=${CMAKE_BINARY_DIR}/e2e/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/${script}.cmake)
+  set_tests_properties(e2e_${name} PROPERTIES TIMEOUT ${timeout} ${ARGN})
+endfunction()
+
 # End-to-end: a problem solves (exit 0: converged and the plan passes the independent check),
 # then `verify` re-checks the written result.
 function(towr_e2e_solve timeout)
   foreach(name ${ARGN})
-    add_test(NAME e2e_${name}
-             COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                     -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/${name}.yaml
-                     -DOUT=${CMAKE_BINARY_DIR}/e2e/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_solve.cmake)
-    set_tests_properties(e2e_${name} PROPERTIES TIMEOUT ${timeout})
+    towr_e2e_script(${name} e2e_solve ${CMAKE_SOURCE_DIR}/problems/${name}.yaml ${timeout})
   endforeach()
 endfunction()
 
@@ -36,20 +42,12 @@ towr_e2e_solve(300 zmp_walk_hyq zmp_walk_hyq_4steps zmp_trot_hyq zmp_trot_hyq_4s
 # zmp_footholds (thesis ch. 3): the four tasks of thesis Table 3.1, milliseconds each.
 towr_e2e_solve(120 footholds_stance footholds_side footholds_forward footholds_backward)
 # The resolved problem.yaml of a zmp_footholds result reproduces it byte for byte.
-add_test(NAME e2e_reproducible_footholds_forward
-         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/footholds_forward.yaml
-                 -DOUT=${CMAKE_BINARY_DIR}/e2e/reproducible_footholds_forward
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.cmake)
-set_tests_properties(e2e_reproducible_footholds_forward PROPERTIES TIMEOUT 120)
+towr_e2e_script(reproducible_footholds_forward e2e_reproduce
+                ${CMAKE_SOURCE_DIR}/problems/footholds_forward.yaml 120)
 
 # `solve -v` names each stage of the staged plan (stage 0, 1, 2) before its iterations.
-add_test(NAME e2e_verbose_stages
-         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/heightmap_ledge.yaml
-                 -DOUT=${CMAKE_BINARY_DIR}/e2e/verbose_stages
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_verbose_stages.cmake)
-set_tests_properties(e2e_verbose_stages PROPERTIES TIMEOUT 120)
+towr_e2e_script(verbose_stages e2e_verbose_stages ${CMAKE_SOURCE_DIR}/problems/heightmap_ledge.yaml
+                120)
 
 # ANYmal across TOWR's chimney (a 72 degree wall over a pit, friction 0.5) is impossible:
 # the solve must end within its time limit, exit 1, converged: false, and say so.
@@ -62,12 +60,8 @@ add_test(NAME e2e_impossible_anymal_chimney
 set_tests_properties(e2e_impossible_anymal_chimney PROPERTIES TIMEOUT 120)
 
 # Deterministic output, and the resolved problem.yaml reproduces the run.
-add_test(NAME e2e_reproducible_hyq_walk_flat
-         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/hyq_walk_flat.yaml
-                 -DOUT=${CMAKE_BINARY_DIR}/e2e/reproducible_hyq_walk_flat
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_reproduce.cmake)
-set_tests_properties(e2e_reproducible_hyq_walk_flat PROPERTIES TIMEOUT 300)
+towr_e2e_script(reproducible_hyq_walk_flat e2e_reproduce
+                ${CMAKE_SOURCE_DIR}/problems/hyq_walk_flat.yaml 300)
 
 # ANYmal across a 0.7 m gap (tests/data/anymal_gap_wide.yaml): stage 0 from the walk is
 # given up at iteration 150 (half of stage 0's 300), or earlier once it has used two thirds
@@ -92,13 +86,9 @@ set_tests_properties(e2e_reproducible_anymal_gap_wide PROPERTIES TIMEOUT 600
 # The biped running up the stairs within 300 iterations (tests/data/biped_run_stairs_budget.yaml):
 # a check round stalled in Ipopt's monotone barrier mode until session 14 (solver option
 # never_monotone_mu). Nehalem pinned, as for the goldens.
-add_test(NAME e2e_biped_run_stairs_budget
-         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                 -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/biped_run_stairs_budget.yaml
-                 -DOUT=${CMAKE_BINARY_DIR}/e2e/biped_run_stairs_budget
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_solve.cmake)
-set_tests_properties(e2e_biped_run_stairs_budget PROPERTIES TIMEOUT 300
-                     ENVIRONMENT OPENBLAS_CORETYPE=Nehalem)
+towr_e2e_script(biped_run_stairs_budget e2e_solve
+                ${CMAKE_CURRENT_SOURCE_DIR}/data/biped_run_stairs_budget.yaml 300
+                ENVIRONMENT OPENBLAS_CORETYPE=Nehalem)
 
 # Batch and golden files (docs/batch-and-golden.md). The goldens are made and compared with
 # one OpenBLAS kernel pinned, so that they do not depend on the CPU's own kernel choice.
@@ -128,12 +118,7 @@ add_test(NAME batch_fanout_recipes
 set_tests_properties(batch_fanout_recipes PROPERTIES TIMEOUT 300)
 
 # Rendering after a solve (frames, video, plots) and re-rendering the result (issue 4).
-add_test(NAME e2e_render_hopper_flat
-         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                 -DPROBLEM=${CMAKE_SOURCE_DIR}/problems/hopper_flat.yaml
-                 -DOUT=${CMAKE_BINARY_DIR}/e2e/render_hopper_flat
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_render.cmake)
-set_tests_properties(e2e_render_hopper_flat PROPERTIES TIMEOUT 300)
+towr_e2e_script(render_hopper_flat e2e_render ${CMAKE_SOURCE_DIR}/problems/hopper_flat.yaml 300)
 
 # The end-to-end solves that .ci/run repeats in the sanitizer build (docs/hardening.md).
 set_tests_properties(e2e_hopper_flat e2e_zmp_walk_hyq e2e_footholds_forward PROPERTIES LABELS sanitize)
