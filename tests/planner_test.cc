@@ -75,9 +75,8 @@ TEST(PlanSrbdPhase, StageTwoIsBuiltWithTheLaterWindow) {
   const auto terrain = MakeTerrain(r.problem.terrain);
   const ContactSchedule timing = PlannedSchedule(r);
   SrbdPhaseFormulation::Options whole, later;
-  later.switch_time_window_share =
-      LaterSwitchTimeWindow(p.gait.switch_time_window) / p.gait.switch_time_window;
-  ASSERT_LT(later.switch_time_window_share, 1.0);
+  later.switch_time_window = LaterSwitchTimeWindow(p.gait.switch_time_window);
+  ASSERT_LT(*later.switch_time_window, p.gait.switch_time_window);
   const int n_whole = SrbdPhaseFormulation(r.problem, *terrain, timing, whole)
                           .nlp().n_jacobian_nonzeros();
   const int n_later = SrbdPhaseFormulation(r.problem, *terrain, timing, later)

@@ -217,16 +217,17 @@ TEST(SrbdReschedule, MovedTimingIsTheCentreOfTheNewWindow) {
                   << ": analytic " << m.analytic << " numeric " << m.numeric;
 }
 
-/// Options::switch_time_window_share (the planner's later stages: LaterSwitchTimeWindow over
-/// the window) narrows every switch time's window about the same schedule time, and with it the phases a
-/// row's instant can fall in: fewer Jacobian entries, the same rows and variables, the
-/// pattern held and the derivatives right inside the narrower bounds.
-TEST(SrbdReschedule, WindowShareNarrowsTheSwitchTimesAndThePattern) {
+/// Options::switch_time_window (the planner's later stages: LaterSwitchTimeWindow) narrows
+/// every switch time's window about the same schedule time, and with it the phases a row's
+/// instant can fall in: fewer Jacobian entries, the same rows and variables, the pattern
+/// held and the derivatives right inside the narrower bounds.
+TEST(SrbdReschedule, NarrowerWindowNarrowsTheSwitchTimesAndThePattern) {
   const Problem problem = testing::TestProblem("hyq", TerrainType::kBlock, 1.6, 1.2, "walk", 2,
                                                true);
   const auto terrain = MakeTerrain(problem.terrain);
+  const double window = 0.5 * problem.gait.switch_time_window;
   SrbdPhaseFormulation::Options half = AllConstraints();
-  half.switch_time_window_share = 0.5;
+  half.switch_time_window = window;
   SrbdPhaseFormulation a(problem, *terrain, problem.gait.phases, AllConstraints());
   SrbdPhaseFormulation b(problem, *terrain, problem.gait.phases, half);
   ASSERT_EQ(b.nlp().n_variables(), a.nlp().n_variables());
@@ -236,7 +237,6 @@ TEST(SrbdReschedule, WindowShareNarrowsTheSwitchTimesAndThePattern) {
   a.nlp().VariableBounds(lo_a, hi_a);
   b.nlp().VariableBounds(lo_b, hi_b);
   const Eigen::VectorXd x0 = a.nlp().InitialGuess();
-  const double window = 0.5 * problem.gait.switch_time_window;
   int timing = 0, narrower = 0;
   for (const VariableSet& v : a.nlp().variables()) {
     const bool is_timing = v.name.rfind("switch_times_", 0) == 0;

@@ -70,8 +70,9 @@ constexpr double kRoundEnvelopeDilation = 0.03;
 constexpr double kSwingEnvelopeSlope = 5.0;
 // Stage 2's and the check rounds' switch-time window (LaterSwitchTimeWindow): this share of
 // gait.switch_time_window, but not below kLaterSwitchWindowMin [s] nor above the window
-// itself, so a window of kLaterSwitchWindowMin or less is kept whole (anymal_block with a 0.05 s window passed in 212 iterations with the whole window in
-// stage 2, and failed with half of it, 394 iterations).
+// itself, so a window of kLaterSwitchWindowMin or less is kept whole (anymal_block with a
+// 0.05 s window passed in 212 iterations with the whole window in stage 2, and failed with
+// half of it, 394 iterations).
 constexpr double kLaterSwitchWindowShare = 0.5;
 constexpr double kLaterSwitchWindowMin = 0.25;
 // Consecutive feasible iterates after which a solve of a feasibility problem (srbd_phase: no
@@ -472,8 +473,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // smaller (anymal_block 171.0k -> 144.6k entries), the same passes on the four sets in
   // 11319 -> 10929 iterations.
   if (first.converged && p.gait.optimize_timing)
-    full_options.switch_time_window_share =
-        LaterSwitchTimeWindow(p.gait.switch_time_window) / p.gait.switch_time_window;
+    full_options.switch_time_window = LaterSwitchTimeWindow(p.gait.switch_time_window);
   SrbdPhaseFormulation full(p, *terrain, later_schedule, full_options);
   // Whether the stage-1 plan already solves the full problem, judged on its rows and its
   // own bounds (the even-ground bounds below are a choice of the planner for the later

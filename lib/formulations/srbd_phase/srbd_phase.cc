@@ -411,8 +411,8 @@ void SrbdPhaseFormulation::AddVariables() {
 
     // --- switch times t_1 .. t_{K-1} (shared by the foot's motion and force splines).
     // Bounds: what the duration bounds allow (k lo <= t_k <= T - (K-k) lo, and the same
-    // with hi), within switch_time_window (times options_.switch_time_window_share) of the
-    // initial switch time. The duration bounds themselves are the phase_durations rows.
+    // with hi), within switch_time_window (options_' if set, else the gait's) of the initial
+    // switch time. The duration bounds themselves are the phase_durations rows.
     std::vector<int> dur_vars;
     std::vector<double> t_lower, t_upper;
     if (p.gait.optimize_timing && fp.durations.size() > 1) {
@@ -421,7 +421,7 @@ void SrbdPhaseFormulation::AddVariables() {
       const int K = static_cast<int>(fp.durations.size());
       const int nd = K - 1;
       const double lo = p.gait.phase_duration_bounds[0], hi = p.gait.phase_duration_bounds[1];
-      const double window = p.gait.switch_time_window * options_.switch_time_window_share;
+      const double window = options_.switch_time_window.value_or(p.gait.switch_time_window);
       v.initial.resize(nd);
       v.lower.resize(nd);
       v.upper.resize(nd);

@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <optional>
 
 #include "formulations/srbd_phase/srbd_constraints.h"
 #include "formulations/srbd_phase/srbd_model.h"
@@ -101,10 +102,10 @@ class SrbdPhaseFormulation {
     std::vector<PiecePoint> extra_clearance;
     double dynamics_band_lin = 1.0;  ///< [m/s^2] per linear component
     double dynamics_band_ang = 1.5;  ///< [rad/s^2], times the body inertia's diagonal
-    /// With optimize_timing: each switch time stays within this share of
-    /// gait.switch_time_window of its time in the schedule (in (0, 1]; the planner narrows
-    /// it for the solves that start from a converged stage-1 plan).
-    double switch_time_window_share = 1.0;
+    /// [s] With optimize_timing: each switch time stays within this of its time in the
+    /// schedule instead of gait.switch_time_window (the planner's solves that start from a
+    /// converged stage-1 plan: LaterSwitchTimeWindow).
+    std::optional<double> switch_time_window;
   };
 
   SrbdPhaseFormulation(const Problem& problem, const Terrain& terrain,
