@@ -23,6 +23,35 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
+def solve_once(cli, path, out, sets=()):
+    """Runs `towr-cli solve` quietly without rendering; returns (exit code, summary.json or None)."""
+    cmd = [cli, "solve", path, "-o", out, "-q", "--no-render"]
+    for s in sets:
+        cmd += ["--set", s]
+    rc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
+    try:
+        with open(os.path.join(out, "summary.json")) as f:
+            return rc, json.load(f)
+    except OSError:
+        return rc, None
+
+
+def save_table(path, title, lines):
+    """Writes the table to `path` under a header naming the date, commit, cores and command."""
+    try:
+        commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
+                                capture_output=True, text=True).stdout.strip()
+    except OSError:
+        commit = "?"
+    script = os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)
+    with open(path, "w") as f:
+        f.write(f"# {title} {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC "
+                f"(commit {commit or '?'}, {os.cpu_count()} cores)\n\n")
+        f.write("Command: `" + " ".join([script] + sys.argv[1:]) + "`\n\n")
+        f.write("\n".join(lines) + "\n")
+    print(f"saved to {path}", file=sys.stderr)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("problems", nargs="*")
@@ -39,17 +68,8 @@ def main():
         name = os.path.splitext(os.path.basename(path))[0]
         runs = []
         for k in range(args.runs):
-            out = os.path.join(args.out, name, str(k))
-            cmd = [args.cli, "solve", path, "-o", out, "-q", "--no-render"]
-            for s in args.set:
-                cmd += ["--set", s]
-            rc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
-            try:
-                with open(os.path.join(out, "summary.json")) as f:
-                    s = json.load(f)
-            except OSError:
-                s = None
-            runs.append((rc, s))
+            runs.append(solve_once(args.cli, path, os.path.join(args.out, name, str(k)), args.set))
+            rc = runs[-1][0]
             print(f"{name} run {k + 1}/{args.runs}: exit {rc}", file=sys.stderr)
         ok = [s for _, s in runs if s]
         if not ok:
@@ -86,17 +106,7 @@ def main():
     lines += ["| " + " | ".join(r) + " |" for r in rows]
     print("\n".join(lines))
     if args.save:
-        try:
-            commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
-                                    capture_output=True, text=True).stdout.strip()
-        except OSError:
-            commit = "?"
-        with open(args.save, "w") as f:
-            f.write(f"# Benchmark {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC "
-                    f"(commit {commit or '?'}, {os.cpu_count()} cores)\n\n")
-            f.write("Command: `" + " ".join(["tests/bench/bench.py"] + sys.argv[1:]) + "`\n\n")
-            f.write("\n".join(lines) + "\n")
-        print(f"saved to {args.save}", file=sys.stderr)
+        save_table(args.save, "Benchmark", lines)
 
 
 if __name__ == "__main__":
