@@ -69,7 +69,7 @@ def main():
             sys.exit(f"error: --only: no scenario uses {', '.join(sorted(unknown))}")
 
     head = ["scenario", "timing", "TOWR [s] (iterations)", "target [s]", "towr-cli status",
-            "verify", "iterations", "median solve [s]", "runs", "met"]
+            "verify", "iterations", "median solve [s]", "TOWR / towr-cli", "runs", "met"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     met = total = 0
     for k, (name, problem, sets, timing, towr_s, towr_it, target) in enumerate(SCENARIOS):
@@ -91,7 +91,7 @@ def main():
         towr = f"{towr_s:g}" + (f" ({towr_it})" if towr_it is not None else "")
         total += 1
         if last is None:
-            lines.append(f"| {name} | {timing} | {towr} | {target:.2f} | no summary | - | - | - | "
+            lines.append(f"| {name} | {timing} | {towr} | {target:.2f} | no summary | - | - | - | - | "
                          f"{len(summaries)} | no |")
             continue
         passed = last["converged"] and bool(last["verify"]) and last["verify"]["passed"]
@@ -101,7 +101,8 @@ def main():
         its = sorted({s["iterations"] for s in summaries})
         it = str(its[0]) if len(its) == 1 else f"{its[0]}-{its[-1]}"
         lines.append(f"| {name} | {timing} | {towr} | {target:.2f} | {last['status']} | "
-                     f"{'pass' if passed else 'FAIL'} | {it} | {t:.2f} | {len(summaries)} | "
+                     f"{'pass' if passed else 'FAIL'} | {it} | {t:.2f} | "
+                     f"{f'{towr_s / t:.2f}' if passed and t > 0 else '-'} | {len(summaries)} | "
                      f"{'yes' if ok else 'no'} |")
     lines.append(f"\n{met} of {total} scenarios within the target.")
     print("\n".join(lines))
