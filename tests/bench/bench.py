@@ -52,14 +52,20 @@ def save_table(path, title, lines):
     print(f"saved to {path}", file=sys.stderr)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("problems", nargs="*")
+def parser(doc, out):
+    """The benchmark scripts' common options: --cli, --out (default results/<out>), --save."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--cli", default=os.path.join(ROOT, "build", "towr-cli"))
-    ap.add_argument("--runs", type=int, default=5)
-    ap.add_argument("--out", default=os.path.join(ROOT, "results", "bench"))
-    ap.add_argument("--set", action="append", default=[], help="passed on as --set")
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", out))
     ap.add_argument("--save", help="also write the table (with command, commit, date) to this file")
+    return ap
+
+
+def main():
+    ap = parser(__doc__, "bench")
+    ap.add_argument("problems", nargs="*")
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--set", action="append", default=[], help="passed on as --set")
     args = ap.parse_args()
     problems = args.problems or sorted(glob.glob(os.path.join(ROOT, "problems", "*.yaml")))
 

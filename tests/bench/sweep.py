@@ -16,7 +16,6 @@ only moving pattern it has), `--duration` with another horizon, to check the pla
 the robot and timing the public problems were written for. Takes minutes to an hour (a failing solve
 uses its whole solver.max_cpu_time); never use this in ctest.
 """
-import argparse
 import csv
 import datetime
 import os
@@ -26,7 +25,7 @@ import sys
 
 import yaml  # Debian python3-yaml
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from bench import ROOT, parser
 TERRAIN_PROBLEMS = {"flat": "anymal_flat", "block": "anymal_block", "stairs": "anymal_stairs",
                     "gap": "anymal_gap", "slope": "anymal_slope"}
 
@@ -43,11 +42,8 @@ def spread(times):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--cli", default=os.path.join(ROOT, "build", "towr-cli"))
+    ap = parser(__doc__, "sweep")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--out", default=os.path.join(ROOT, "results", "sweep"))
-    ap.add_argument("--save", help="also write the table (with command, commit, date) to this file")
     ap.add_argument("--terrains", default=",".join(TERRAIN_PROBLEMS))
     ap.add_argument("--x", default="1.5,1.8,2.1,2.4")
     ap.add_argument("--y", default="-0.2,0,0.2")

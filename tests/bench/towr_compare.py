@@ -15,12 +15,11 @@ are listed ("default" is the file as it is). "met" needs a converged, verified p
 the target. Runs are sequential; takes a few minutes (each failing solve uses its whole
 solver.max_cpu_time); never use this in ctest.
 """
-import argparse
 import os
 import statistics
 import sys
 
-from bench import ROOT, save_table, solve_once
+from bench import ROOT, parser, save_table, solve_once
 
 FIXED = "gait.optimize_timing=false"
 OPT = "gait.optimize_timing=true"
@@ -53,11 +52,8 @@ SCENARIOS = [
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--cli", default=os.path.join(ROOT, "build", "towr-cli"))
+    ap = parser(__doc__, "towr_compare")
     ap.add_argument("--runs", type=int, default=3)
-    ap.add_argument("--out", default=os.path.join(ROOT, "results", "towr_compare"))
-    ap.add_argument("--save", help="also write the table (with command, commit, date) to this file")
     ap.add_argument("--only", help="comma-separated problem files (e.g. anymal_flat,gap_biped)")
     args = ap.parse_args()
     if args.runs < 1:
