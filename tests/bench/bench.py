@@ -24,7 +24,13 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 
 
 def solve_once(cli, path, out, sets=()):
-    """Runs `towr-cli solve` quietly without rendering; returns (exit code, summary.json or None)."""
+    """Runs `towr-cli solve` quietly without rendering; returns (exit code, summary.json or None).
+    A summary.json left in `out` by an earlier run is removed first, so that a run that writes
+    none (bad input) is not reported with the old one."""
+    try:
+        os.remove(os.path.join(out, "summary.json"))
+    except FileNotFoundError:
+        pass
     cmd = [cli, "solve", path, "-o", out, "-q", "--no-render"]
     for s in sets:
         cmd += ["--set", s]
@@ -43,7 +49,7 @@ def save_table(path, title, lines):
                                 capture_output=True, text=True).stdout.strip()
     except OSError:
         commit = "?"
-    script = os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)
+    script = "tests/bench/" + os.path.basename(sys.argv[0])
     with open(path, "w") as f:
         f.write(f"# {title} {datetime.datetime.utcnow():%Y-%m-%d %H:%M} UTC "
                 f"(commit {commit or '?'}, {os.cpu_count()} cores)\n\n")

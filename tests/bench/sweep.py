@@ -26,6 +26,7 @@ import sys
 import yaml  # Debian python3-yaml
 
 from bench import ROOT, parser
+
 TERRAIN_PROBLEMS = {"flat": "anymal_flat", "block": "anymal_block", "stairs": "anymal_stairs",
                     "gap": "anymal_gap", "slope": "anymal_slope"}
 

@@ -3,17 +3,19 @@
 a quarter of TOWR's Ipopt time (gap_biped: the thesis' 4.1 s for its 1 m gap, Table 5.1).
 
 Usage: tests/bench/towr_compare.py [--cli build/towr-cli] [--runs 3] [--out DIR] [--save FILE.md]
-                                   [--only NAME,...]
+                                   [--only PROBLEM,...]
 TOWR's times are the issue's (Ipopt 3.11.9 + MUMPS, limited-memory Hessian, tol 1e-3, 40 s CPU
 cap, median of 5 on a 2-core machine like this one); towr-cli's are Ipopt's wall time from
-summary.json, the median of --runs (a solve that does not converge or pass the check is run
-once: its time is the budget, not a speed). Each scenario is a public problem file with the
-`--set` overrides that make it TOWR's task: the same robot, terrain, goal, horizon and
-steps per foot, with the step timing fixed or optimized as TOWR's measurement had it. Where
-the problem file itself optimizes the timing because the fixed one fails the check, both
-are listed ("default" is the file as it is). "met" needs a converged, verified plan within
-the target. Runs are sequential; takes a few minutes (each failing solve uses its whole
-solver.max_cpu_time); never use this in ctest.
+summary.json, the median of --runs. A solve that does not converge or pass the check is not
+repeated: the row reports it failed, with that run's time (the budget, not a speed). Each
+scenario is a public problem file with the `--set` overrides that make it TOWR's task: the
+same robot, terrain, goal, horizon and steps per foot, with the step timing fixed or
+optimized as TOWR's measurement had it (TOWR's ANYmal tasks end at x = 2.0, the problem
+files at 2.1). Where the problem file itself optimizes the timing because the fixed one
+fails the check, both are listed ("default" is the file as it is). "TOWR / towr-cli" is the
+ratio of the times for a passing plan (the target is 4; gap_biped's is 1). "met" needs a
+converged, verified plan within the target. Runs are sequential; takes a few minutes (each
+failing solve uses its whole solver.max_cpu_time); never use this in ctest.
 """
 import os
 import statistics
@@ -23,20 +25,19 @@ from bench import ROOT, parser, save_table, solve_once
 
 FIXED = "gait.optimize_timing=false"
 OPT = "gait.optimize_timing=true"
+TO_2 = "goal.base.pos=[2.0,0,nominal]"  # TOWR's ANYmal goal (the problem files go to x = 2.1)
 
 # name, problem file, overrides, timing, TOWR [s], TOWR iterations (None: not given), target [s]
 # (None: a quarter of TOWR's time).
 SCENARIOS = [
-    ("anymal_flat", "anymal_flat", [], "fixed", 0.48, 10, None),
-    ("anymal_block", "anymal_block", [FIXED], "fixed", 1.47, 40, None),
-    ("anymal_block", "anymal_block", [], "default", 1.47, 40, None),
-    ("anymal_stairs to x = 2.0", "anymal_stairs", ["goal.base.pos=[2.0,0,nominal]", FIXED],
-     "fixed", 0.91, 27, None),
-    ("anymal_stairs to x = 2.0", "anymal_stairs", ["goal.base.pos=[2.0,0,nominal]"], "default",
-     0.91, 27, None),
-    ("anymal_gap", "anymal_gap", [FIXED], "fixed", 2.89, 79, None),
-    ("anymal_gap", "anymal_gap", [], "default", 2.89, 79, None),
-    ("anymal_slope", "anymal_slope", [], "fixed", 1.08, 42, None),
+    ("anymal_flat to x = 2.0", "anymal_flat", [TO_2], "fixed", 0.48, 10, None),
+    ("anymal_block to x = 2.0", "anymal_block", [TO_2, FIXED], "fixed", 1.47, 40, None),
+    ("anymal_block to x = 2.0", "anymal_block", [TO_2], "default", 1.47, 40, None),
+    ("anymal_stairs to x = 2.0", "anymal_stairs", [TO_2, FIXED], "fixed", 0.91, 27, None),
+    ("anymal_stairs to x = 2.0", "anymal_stairs", [TO_2], "default", 0.91, 27, None),
+    ("anymal_gap to x = 2.0", "anymal_gap", [TO_2, FIXED], "fixed", 2.89, 79, None),
+    ("anymal_gap to x = 2.0", "anymal_gap", [TO_2], "default", 2.89, 79, None),
+    ("anymal_slope to x = 2.0", "anymal_slope", [TO_2], "fixed", 1.08, 42, None),
     ("monoped chimney", "hopper_chimney", [FIXED], "fixed", 0.67, 46, None),
     ("monoped chimney", "hopper_chimney", [OPT], "optimized", 2.6, None, None),
     ("monoped chimney_lr", "hopper_chimney", ["terrain=chimney_lr", FIXED], "fixed", 0.63, 37,
@@ -58,7 +59,7 @@ def main():
     args = ap.parse_args()
     if args.runs < 1:
         sys.exit(f"error: --runs must be at least 1, got {args.runs}")
-    only = set(args.only.split(",")) if args.only else None
+    only = {n for n in args.only.split(",") if n} if args.only else None
     if only:
         unknown = only - {s[1] for s in SCENARIOS}
         if unknown:
@@ -91,7 +92,9 @@ def main():
                          f"{len(summaries)} | no |")
             continue
         passed = last["converged"] and bool(last["verify"]) and last["verify"]["passed"]
-        t = statistics.median(s["solve_time_s"] for s in summaries)
+        # All runs passed: their median. Otherwise the failed (last) run's own time.
+        t = statistics.median(s["solve_time_s"] for s in summaries) if passed else \
+            last["solve_time_s"]
         ok = passed and t <= target
         met += ok
         its = sorted({s["iterations"] for s in summaries})
