@@ -52,18 +52,6 @@ TEST(PlanSrbdPhase, LaterStagesCentreTheSwitchWindowsOnStageOnesTiming) {
   EXPECT_LE(most, window + LaterSwitchTimeWindow(window) + 1e-6);
 }
 
-/// The plan's own timing as a schedule (each foot's phases in order).
-ContactSchedule PlannedSchedule(const PlanResult& r) {
-  ContactSchedule s(r.trajectory.foot_names.size());
-  for (const PhaseRecord& phase : r.trajectory.phases) {
-    FootPhases& f = s.at(phase.foot);
-    if (phase.index == 0) f.contact_at_start = phase.contact;
-    if (static_cast<int>(f.durations.size()) <= phase.index) f.durations.resize(phase.index + 1);
-    f.durations[phase.index] = phase.t_end - phase.t_start;
-  }
-  return s;
-}
-
 // The planner builds stage 2 with the narrower window: anymal_gap (default 0.5 s window,
 // ends in stage 2) reports the Jacobian of a formulation with the later window on its
 // timing, not that of the whole window (session 18: 144.0k against 171.1k entries). Both
@@ -73,8 +61,11 @@ TEST(PlanSrbdPhase, StageTwoIsBuiltWithTheLaterWindow) {
   const PlanResult r = Plan(p);
   ASSERT_TRUE(r.summary.converged) << r.summary.message;
   const auto terrain = MakeTerrain(r.problem.terrain);
-  const ContactSchedule timing = PlannedSchedule(r);
   SrbdPhaseFormulation::Options whole, later;
+  // The plan's timing (every solve of the plan has the same variables).
+  const ContactSchedule timing =
+      SrbdPhaseFormulation(r.problem, *terrain, ResolveSchedule(r.problem), whole)
+          .Schedule(r.solver.x);
   later.switch_time_window = LaterSwitchTimeWindow(p.gait.switch_time_window);
   ASSERT_LT(*later.switch_time_window, p.gait.switch_time_window);
   const int n_whole = SrbdPhaseFormulation(r.problem, *terrain, timing, whole)

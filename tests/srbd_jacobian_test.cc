@@ -62,6 +62,15 @@ void ExpectPatternAt(const Nlp& nlp, const Eigen::VectorXd& x) {
   EXPECT_EQ(w.cols(), nlp.pattern_cols());
 }
 
+/// The analytic Jacobian matches central differences at x (CheckJacobian, tolerance 1e-6);
+/// each mismatch is a failure, prefixed with `what`.
+void ExpectJacobianMatches(const Nlp& nlp, const Eigen::VectorXd& x, const std::string& what = "") {
+  for (const auto& m : CheckJacobian(nlp, x, 1e-6))
+    ADD_FAILURE() << what << m.constraint << " row " << m.row << " / " << m.variable << " col "
+                  << m.col << ": analytic " << m.analytic << " numeric " << m.numeric
+                  << " error " << m.error;
+}
+
 class SrbdJacobianTest : public ::testing::TestWithParam<Case> {};
 
 /// A 1.6 s task of the case's robot walking (hopping) 1.2 m, two steps per foot.
@@ -91,12 +100,7 @@ TEST_P(SrbdJacobianTest, MatchesFiniteDifferences) {
   TaskSetup setup(GetParam());
   SrbdPhaseFormulation& f = *setup.formulation;
   for (unsigned seed : {1u, 2u}) {
-    const Eigen::VectorXd x = RandomPoint(f.nlp(), seed);
-    const auto bad = CheckJacobian(f.nlp(), x, 1e-6);
-    for (const auto& m : bad)
-      ADD_FAILURE() << m.constraint << " row " << m.row << " / " << m.variable << " col " << m.col
-                    << ": analytic " << m.analytic << " numeric " << m.numeric << " error "
-                    << m.error;
+    ExpectJacobianMatches(f.nlp(), RandomPoint(f.nlp(), seed));
   }
 }
 
@@ -143,11 +147,7 @@ TEST(SrbdJacobianSlopeLimitedEnvelope, MatchesFiniteDifferences) {
     o.swing_envelope = SrbdPhaseFormulation::SwingEnvelope::kSlopeLimited;
     o.swing_envelope_slope = 5.0;
     SrbdPhaseFormulation f(problem, *terrain, problem.gait.phases, o);
-    const auto bad = CheckJacobian(f.nlp(), RandomPoint(f.nlp(), 6), 1e-6);
-    for (const auto& m : bad)
-      ADD_FAILURE() << TerrainTypeName(t) << ": " << m.constraint << " row " << m.row << " / "
-                    << m.variable << " col " << m.col << ": analytic " << m.analytic
-                    << " numeric " << m.numeric << " error " << m.error;
+    ExpectJacobianMatches(f.nlp(), RandomPoint(f.nlp(), 6), TerrainTypeName(t) + ": ");
   }
 }
 
@@ -212,9 +212,7 @@ TEST(SrbdReschedule, MovedTimingIsTheCentreOfTheNewWindow) {
   std::uniform_real_distribution<double> u(-1e-3, 1e-3);
   for (int i = 0; i < near.size(); ++i)
     if (lo_b[i] < hi_b[i]) near[i] = std::clamp(near[i] + u(rng), lo_b[i], hi_b[i]);
-  for (const auto& m : CheckJacobian(b.nlp(), near, 1e-6))
-    ADD_FAILURE() << m.constraint << " row " << m.row << " / " << m.variable << " col " << m.col
-                  << ": analytic " << m.analytic << " numeric " << m.numeric;
+  ExpectJacobianMatches(b.nlp(), near);
 }
 
 /// Options::switch_time_window (the planner's later stages: LaterSwitchTimeWindow) narrows
@@ -261,9 +259,7 @@ TEST(SrbdReschedule, NarrowerWindowNarrowsTheSwitchTimesAndThePattern) {
   EXPECT_EQ(narrower, timing);
   const Eigen::VectorXd x = RandomPoint(b.nlp(), 12);
   ExpectPatternAt(b.nlp(), x);
-  for (const auto& m : CheckJacobian(b.nlp(), x, 1e-6))
-    ADD_FAILURE() << m.constraint << " row " << m.row << " / " << m.variable << " col " << m.col
-                  << ": analytic " << m.analytic << " numeric " << m.numeric;
+  ExpectJacobianMatches(b.nlp(), x);
 }
 
 /// The checker itself must catch a wrong Jacobian.

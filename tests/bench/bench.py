@@ -42,6 +42,18 @@ def solve_once(cli, path, out, sets=()):
         return rc, None
 
 
+def passed(summary):
+    """Whether a run's summary.json (or None) is a converged plan that passed the check."""
+    return bool(summary and summary["converged"] and summary["verify"]
+                and summary["verify"]["passed"])
+
+
+def iteration_span(summaries):
+    """The runs' iteration count, or 'lo-hi' where they differ."""
+    its = sorted({s["iterations"] for s in summaries})
+    return str(its[0]) if len(its) == 1 else f"{its[0]}-{its[-1]}"
+
+
 def save_table(path, title, lines):
     """Writes the table to `path` under a header naming the date, commit, cores and command."""
     try:
@@ -80,15 +92,14 @@ def main():
         name = os.path.splitext(os.path.basename(path))[0]
         runs = []
         for k in range(args.runs):
-            runs.append(solve_once(args.cli, path, os.path.join(args.out, name, str(k)), args.set))
-            rc = runs[-1][0]
+            rc, summary = solve_once(args.cli, path, os.path.join(args.out, name, str(k)), args.set)
+            runs.append((rc, summary))
             print(f"{name} run {k + 1}/{args.runs}: exit {rc}", file=sys.stderr)
         ok = [s for _, s in runs if s]
         if not ok:
             rows.append([name, "error"] + [""] * 11)
             continue
         t = [s["solve_time_s"] for s in ok]
-        its = sorted({s["iterations"] for s in ok})
         it = ok[0]["iterations"]
         conv = all(s["converged"] for s in ok)
         ver = all(s["verify"] and s["verify"]["passed"] for s in ok)
@@ -100,7 +111,7 @@ def main():
             name,
             "yes" if conv else "no",
             "pass" if ver else "FAIL",
-            str(it) if len(its) == 1 else f"{its[0]}-{its[-1]}",
+            iteration_span(ok),
             str(ok[0]["n_variables"]),
             str(ok[0]["n_constraints"]),
             str(nnz) if nnz is not None else "",

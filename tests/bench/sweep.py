@@ -17,7 +17,6 @@ the robot and timing the public problems were written for. Takes minutes to an h
 uses its whole solver.max_cpu_time); never use this in ctest.
 """
 import csv
-import datetime
 import os
 import statistics
 import subprocess
@@ -25,7 +24,7 @@ import sys
 
 import yaml  # Debian python3-yaml
 
-from bench import ROOT, parser
+from bench import ROOT, parser, save_table
 
 TERRAIN_PROBLEMS = {"flat": "anymal_flat", "block": "anymal_block", "stairs": "anymal_stairs",
                     "gap": "anymal_gap", "slope": "anymal_slope"}
@@ -119,14 +118,9 @@ def main():
         r = rows.get(name, {})
         out.append(f"| {t} ({x:g}, {y:g}) | {r.get('status', 'missing')} | {r.get('verify', '-')} "
                    f"| {r.get('iterations', '-')} | {r.get('solve_time_s', '-')} |")
-    table = "\n".join(out)
-    print(table)
+    print("\n".join(out))
     if args.save:
-        commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
-                                capture_output=True, text=True).stdout.strip()
-        with open(args.save, "w") as f:
-            f.write(f"# Reliability sweep, {datetime.date.today()}, commit {commit}\n\n")
-            f.write("`" + " ".join(sys.argv) + "`\n\n" + table + "\n")
+        save_table(args.save, "Reliability sweep", out)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ import os
 import statistics
 import sys
 
-from bench import ROOT, parser, save_table, solve_once
+from bench import ROOT, iteration_span, parser, passed, save_table, solve_once
 
 FIXED = "gait.optimize_timing=false"
 OPT = "gait.optimize_timing=true"
@@ -79,30 +79,26 @@ def main():
             _, s = solve_once(args.cli, path, os.path.join(args.out, f"{k:02d}_{problem}", str(r)),
                               sets)
             summaries.append(s)
-            good = s is not None and s["converged"] and bool(s["verify"]) and s["verify"]["passed"]
-            print(f"{name} ({timing}) run {r + 1}: "
-                  f"{s['status'] if s else 'no summary'}", file=sys.stderr)
-            if not good:
+            print(f"{name} ({timing}) run {r + 1}: {s['status'] if s else 'no summary'}",
+                  file=sys.stderr)
+            if not passed(s):
                 break
-        last = summaries[-1]
+        last = summaries[-1]  # every earlier run passed
+        plan_ok = passed(last)
         towr = f"{towr_s:g}" + (f" ({towr_it})" if towr_it is not None else "")
-        total += 1
         if last is None:
-            lines.append(f"| {name} | {timing} | {towr} | {target:.2f} | no summary | - | - | - | - | "
-                         f"{len(summaries)} | no |")
-            continue
-        passed = last["converged"] and bool(last["verify"]) and last["verify"]["passed"]
-        # All runs passed: their median. Otherwise the failed (last) run's own time.
-        t = statistics.median(s["solve_time_s"] for s in summaries) if passed else \
-            last["solve_time_s"]
-        ok = passed and t <= target
-        met += ok
-        its = sorted({s["iterations"] for s in summaries})
-        it = str(its[0]) if len(its) == 1 else f"{its[0]}-{its[-1]}"
-        lines.append(f"| {name} | {timing} | {towr} | {target:.2f} | {last['status']} | "
-                     f"{'pass' if passed else 'FAIL'} | {it} | {t:.2f} | "
-                     f"{f'{towr_s / t:.2f}' if passed and t > 0 else '-'} | {len(summaries)} | "
-                     f"{'yes' if ok else 'no'} |")
+            t, cells = None, ["no summary", "-", "-", "-", "-"]
+        else:
+            # All runs passed: their median. Otherwise the failed (last) run's own time.
+            t = statistics.median(s["solve_time_s"] for s in summaries) if plan_ok else \
+                last["solve_time_s"]
+            cells = [last["status"], "pass" if plan_ok else "FAIL", iteration_span(summaries),
+                     f"{t:.2f}", f"{towr_s / t:.2f}" if plan_ok and t > 0 else "-"]
+        within = plan_ok and t <= target
+        total += 1
+        met += within
+        lines.append("| " + " | ".join([name, timing, towr, f"{target:.2f}"] + cells +
+                                       [str(len(summaries)), "yes" if within else "no"]) + " |")
     lines.append(f"\n{met} of {total} scenarios within the target.")
     print("\n".join(lines))
     if args.save:
