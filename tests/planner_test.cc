@@ -108,6 +108,25 @@ TEST(PlanSrbdPhase, ProgressNamesTheStageOfEveryIteration) {
   EXPECT_EQ(solves[0].second + solves[1].second + solves[2].second, r.summary.iterations);
 }
 
+// On flat ground every stage keeps the swings above it through the Bezier control points of
+// their pieces (SrbdPhaseFormulation::Options::swing_clearance_hull), so a stage-1 plan
+// cannot dip between clearance samples and need a stage 2 for it: anymal_flat to TOWR's
+// x = 2.0 with its fixed timing took 13 + 6 iterations in two solves with the samples
+// (the stage-1 plan 0.2 mm below the ground), now one; no foot is below the ground on the
+// check's 1 ms grid.
+TEST(PlanSrbdPhase, FlatGroundIsPlannedInOneSolveWithSwingsAboveItEverywhere) {
+  const Problem p = LoadProblem(kProblems + "anymal_flat.yaml", {"goal.base.pos=[2.0,0,nominal]"});
+  std::vector<std::string> solves;
+  const PlanResult r = Plan(p, [&](const IterationInfo& info) {
+    if (solves.empty() || solves.back() != info.stage) solves.emplace_back(info.stage);
+  });
+  ASSERT_TRUE(r.summary.converged) << r.summary.message;
+  EXPECT_TRUE(r.verify.passed) << r.summary.message;
+  ASSERT_EQ(solves.size(), 1u);
+  EXPECT_EQ(solves[0], "stage 1: flat terrain, swings above it everywhere");
+  EXPECT_LE(r.verify.max_penetration, 1e-9);
+}
+
 TEST(PlanSrbdPhase, CheckRoundLabelSaysWhatFailedAndWhatIsAdded) {
   VerifyReport check;
   check.max_penetration = 0.108;

@@ -3,6 +3,7 @@
 // planner's check rounds add rows at.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "formulations/srbd_phase/srbd_constraints.h"
@@ -137,6 +138,67 @@ TEST(ClearanceExcess, FindsASwingThroughTheGround) {
     EXPECT_NEAR(g[n + r], e.value[0].z(), 1e-12);
   }
   EXPECT_NEAR(g.minCoeff(), -0.1, 1e-4);  // one scan step from the node, 0.1 m deep
+}
+
+/// The swing rows of flat ground (swing_clearance_hull): the inner Bezier control points of
+/// each swing piece. They are the piece's control points (b1 = x0 + v0 T/3 of the piece
+/// after an inner node), and their least value bounds every swing from below everywhere:
+/// a swing whose inner node stands 10 cm up but plunges at 10 m/s dips through the ground
+/// after it, and the rows see it.
+TEST(SwingClearanceHull, ControlPointsBoundEverySwingFromBelow) {
+  StandingTask task;
+  SrbdPhaseFormulation::Options o;
+  o.swing_clearance_hull = true;
+  SrbdPhaseFormulation f(task.problem, *task.terrain, task.problem.gait.phases, o);
+  const SrbdModel& m = f.model();
+  const ConstraintSet* set = nullptr;
+  for (const auto& c : f.nlp().constraints()) {
+    EXPECT_NE(c->name(), "swing_clearance");  // no samples without extra points
+    if (c->name() == "swing_clearance_hull") set = c.get();
+  }
+  ASSERT_NE(set, nullptr);
+  // The lowest point of any swing on a fine grid, and the lowest row.
+  auto lowest_swing = [&](const Eigen::VectorXd& x) {
+    double low = INFINITY;
+    for (int i = 0; i < m.num_feet(); ++i)
+      for (int s = 0; s < static_cast<int>(m.motion[i].segments().size()); ++s) {
+        if (m.motion[i].segments()[s].constant) continue;
+        for (int j = 0; j <= 400; ++j) {
+          PhaseSpline::PieceEval e;
+          m.motion[i].EvaluatePiece(x, s, j / 400.0, e);
+          low = std::min(low, e.value[0].z());
+        }
+      }
+    return low;
+  };
+  Eigen::VectorXd x = f.nlp().InitialGuess();
+  Eigen::VectorXd g(set->rows());
+  set->Evaluate(x, g);
+  ASSERT_GT(g.size(), 0);
+  EXPECT_GE(g.minCoeff(), 0.0);  // the guess lifts every swing
+  EXPECT_GE(lowest_swing(x), -1e-12);
+
+  const auto& segs = m.motion[0].segments();
+  int s0 = -1;
+  for (int s = 0; s < static_cast<int>(segs.size()) && s0 < 0; ++s)
+    if (!segs[s].constant) s0 = s;
+  ASSERT_GE(s0, 0);
+  ASSERT_EQ(segs[s0].count, 2);
+  const auto& node = m.motion[0].nodes()[segs[s0].node1];
+  x[node.pos_var + 2] = 0.1;
+  x[node.vel_var + 2] = -10.0;
+  std::vector<double> durations;
+  m.motion[0].Durations(x, durations);
+  double t0 = 0, T = 0;
+  m.motion[0].SegmentTiming(durations, s0 + 1, t0, T, nullptr, nullptr);
+  set->Evaluate(x, g);
+  EXPECT_NEAR(g.minCoeff(), 0.1 - 10.0 * T / 3, 1e-12);  // b1 of piece s0 + 1
+  const double low = lowest_swing(x);
+  EXPECT_LT(low, -0.01);              // the swing goes through the ground ...
+  EXPECT_LE(g.minCoeff(), low);       // ... and no lower than its lowest control point
+  EXPECT_EQ(set->RowLabel(static_cast<int>(std::min_element(g.data(), g.data() + g.size()) -
+                                           g.data())),
+            "foot L, swing piece " + std::to_string(s0 + 1) + " Bezier point 1 [m]");
 }
 
 /// The standing task's initial guess with no force at all: the base at rest falls, the

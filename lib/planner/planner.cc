@@ -359,8 +359,18 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // Stage 1 without the swing-clearance rows: they make the feasible set of a swing over an
   // edge narrow and kinked, which traps Ipopt far from a motion. Stage 2 adds them and starts
   // from the stage-1 plan; it is skipped when that plan already clears the terrain.
+  // On flat ground (a plane, no edge) with clearance 0 every stage has them instead, as the
+  // swing pieces' Bezier control points (SrbdPhaseFormulation::Options::swing_clearance_hull),
+  // which keep each swing above the plane everywhere, not only at samples. Measured in
+  // session 20 (docs/formulation-srbd-phase.md, "Swing clearance on flat ground"): a
+  // stage-1 plan whose swings dipped 0.2-7 mm between the samples needed a stage 2 of 4-6
+  // iterations; the issue-6 sweep's flat goals with four robots 717 -> 592 iterations.
+  const bool hull = p.terrain.type == TerrainType::kFlat &&
+                    p.swing_clearance.mode == SwingClearanceConfig::Mode::kOn &&
+                    p.swing_clearance.height == 0;
   SrbdPhaseFormulation::Options relaxed_options;
-  relaxed_options.swing_clearance = false;
+  relaxed_options.swing_clearance = hull;
+  relaxed_options.swing_clearance_hull = hull;
   // Where stance feet may stand in the later stages (EvenGroundBounds, below).
   const FootholdRegions even_ground_regions = EvenGround(p, *terrain);
   // Stage 0: the same problem on a smoothed copy of the terrain first (SolveOnSmoothedTerrain).
@@ -437,7 +447,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // iterate is then one of the smoothed-terrain problem).
   const bool stopped = zero && zero->status == kStatusInterrupted;
   SolverResult first =
-      stopped ? *zero : solve(relaxed.nlp(), "stage 1: real terrain, without swing clearance");
+      stopped ? *zero
+              : solve(relaxed.nlp(), hull ? "stage 1: flat terrain, swings above it everywhere"
+                                          : "stage 1: real terrain, without swing clearance");
   if (zero && !stopped) AddEffort(first, *zero);
   // Default options: no swing-ends rows; measured, they do not make the benchmark set
   // better as a whole (docs/formulation-srbd-phase.md).
@@ -448,6 +460,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   full_options.swing_clearance =
       mode == SwingClearanceConfig::Mode::kOn ||
       (mode == SwingClearanceConfig::Mode::kAuto && p.terrain.type != TerrainType::kFlat);
+  full_options.swing_clearance_hull = hull;
   // The swings of stage 2 (and of the check rounds until one adds clearance rows, below)
   // stay above the slope-limited envelope of the terrain (kSwingEnvelopeSlope): the terrain
   // itself wherever it is no steeper, a ramp in front of every step and steeper face, so a
@@ -497,7 +510,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   if (!out_of_time && full_options.swing_clearance &&
       (!first.converged || first_violation > opt.constr_viol_tol)) {
     opt = Remaining(opt, p, first);
-    result.solver = solve(full.nlp(), "stage 2: with swing clearance");
+    result.solver = solve(full.nlp(), hull ? "stage 2: on the stage-1 plan's timing"
+                                           : "stage 2: with swing clearance");
     AddEffort(result.solver, first);
   } else {
     result.solver.max_violation = first_violation;

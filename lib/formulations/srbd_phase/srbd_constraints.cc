@@ -464,6 +464,108 @@ class SwingClearanceConstraint : public ConstraintSet {
 };
 
 // ---------------------------------------------------------------------------------------
+class SwingHullConstraint : public ConstraintSet {
+ public:
+  explicit SwingHullConstraint(const SrbdModel& m) : ConstraintSet("swing_clearance_hull", 0), m_(m) {
+    for (int i = 0; i < m.num_feet(); ++i) {
+      const auto& spline = m.motion[i];
+      const auto& segs = spline.segments();
+      for (int s = 0; s < static_cast<int>(segs.size()); ++s) {
+        if (segs[s].constant) continue;
+        // b1 and b2 belong to the piece's end nodes; at a stance node (lift-off, touch-down)
+        // the control point is the foothold itself, which stands on the terrain by its own row.
+        if (!spline.NodeIsConstant(segs[s].node0)) points_.push_back({i, s, 1});
+        if (!spline.NodeIsConstant(segs[s].node1)) points_.push_back({i, s, 2});
+      }
+    }
+    set_rows(static_cast<int>(points_.size()));
+  }
+
+  void Bounds(Eigen::Ref<Eigen::VectorXd> lo, Eigen::Ref<Eigen::VectorXd> hi) const override {
+    lo.setZero();
+    hi.setConstant(kInf);
+  }
+
+  std::string RowLabel(int row) const override {
+    const PointRef& pt = points_[row];
+    return "foot " + m_.robot.feet[pt.foot].name + ", swing piece " + std::to_string(pt.segment) +
+           " Bezier point " + std::to_string(pt.bezier) + " [m]";
+  }
+
+  void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    Scratch sc;
+    Point pt;
+    for (size_t r = 0; r < points_.size(); ++r) {
+      Compute(x, points_[r], sc, pt);
+      g[r] = pt.b.z() - m_.SwingTerrain().Height(pt.b.x(), pt.b.y());
+    }
+  }
+
+  void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
+    Scratch sc;
+    Point pt;
+    for (size_t r = 0; r < points_.size(); ++r) {
+      const PointRef& ref = points_[r];
+      Compute(x, ref, sc, pt);
+      const auto& spline = m_.motion[ref.foot];
+      const auto& seg = spline.segments()[ref.segment];
+      const Eigen::Vector2d grad = m_.SwingTerrain().Gradient(pt.b.x(), pt.b.y());
+      const Vec3 a(-grad.x(), -grad.y(), 1.0);  // d g / d b
+      const int nodes[2] = {seg.node0, seg.node1};
+      for (int q = 0; q < 2; ++q) {
+        const auto& node = spline.nodes()[nodes[q]];
+        if (node.pos_var >= 0)
+          for (int d = 0; d < 3; ++d) jac.Add(r, node.pos_var + d, a[d] * pt.c[2 * q]);
+        if (node.vel_var >= 0)
+          for (int d = 0; d < 3; ++d) jac.Add(r, node.vel_var + d, a[d] * pt.c[2 * q + 1]);
+      }
+      for (int k = 0; k < spline.num_timing_vars(); ++k)
+        jac.Add(r, spline.timing_vars()[k], a.dot(pt.db_dT) * pt.d_T[k]);
+    }
+  }
+
+ private:
+  struct PointRef {
+    int foot, segment, bezier;
+  };
+  struct Point {
+    Vec3 b, db_dT;
+    double c[4];
+    std::vector<double> d_T;
+  };
+  struct Scratch {
+    int foot = -1;
+    std::vector<double> dur, d_t0;
+  };
+
+  void Compute(const Eigen::VectorXd& x, const PointRef& ref, Scratch& sc, Point& pt) const {
+    const auto& spline = m_.motion[ref.foot];
+    const auto& seg = spline.segments()[ref.segment];
+    if (sc.foot != ref.foot) {  // points are grouped by foot
+      spline.Durations(x, sc.dur);
+      sc.foot = ref.foot;
+    }
+    pt.d_T.resize(spline.num_timing_vars());
+    sc.d_t0.resize(spline.num_timing_vars());
+    double t0, T;
+    spline.SegmentTiming(sc.dur, ref.segment, t0, T, sc.d_t0.data(), pt.d_T.data());
+    const BezierWeights bw = ComputeBezierWeights(T);
+    const Vec3 q[4] = {spline.NodePos(x, seg.node0), spline.NodeVel(x, seg.node0),
+                       spline.NodePos(x, seg.node1), spline.NodeVel(x, seg.node1)};
+    pt.b.setZero();
+    pt.db_dT.setZero();
+    for (int j = 0; j < 4; ++j) {
+      pt.c[j] = bw.c[ref.bezier][j];
+      pt.b += bw.c[ref.bezier][j] * q[j];
+      pt.db_dT += bw.dT[ref.bezier][j] * q[j];
+    }
+  }
+
+  const SrbdModel& m_;
+  std::vector<PointRef> points_;
+};
+
+// ---------------------------------------------------------------------------------------
 class SwingEndsConstraint : public ConstraintSet {
  public:
   explicit SwingEndsConstraint(const SrbdModel& m) : ConstraintSet("swing_ends", 0), m_(m) {
@@ -980,6 +1082,10 @@ std::vector<double> DynamicsExcess(const SrbdModel& m, const Eigen::VectorXd& x,
 std::unique_ptr<ConstraintSet> MakeTerrainConstraint(const SrbdModel& m) {
   return std::make_unique<TerrainConstraint>(m);
 }
+std::unique_ptr<ConstraintSet> MakeSwingHullConstraint(const SrbdModel& m) {
+  return std::make_unique<SwingHullConstraint>(m);
+}
+
 std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(
     const SrbdModel& m, int samples, double clearance, const std::vector<PiecePoint>& extra) {
   return std::make_unique<SwingClearanceConstraint>(m, samples, clearance, extra);

@@ -580,10 +580,13 @@ void SrbdPhaseFormulation::AddConstraints() {
     nlp_.AddConstraint(MakeSwingRangeOfMotionConstraint(m, problem_.swing_clearance.samples,
                                                         options_.extra_range_of_motion));
   nlp_.AddConstraint(MakeTerrainConstraint(m));
-  if (options_.swing_clearance) {
-    nlp_.AddConstraint(MakeSwingClearanceConstraint(m, problem_.swing_clearance.samples,
-                                                    problem_.swing_clearance.height,
-                                                    options_.extra_clearance));
+  if (options_.swing_clearance && options_.swing_clearance_hull)
+    nlp_.AddConstraint(MakeSwingHullConstraint(m));
+  if (options_.swing_clearance &&
+      (!options_.swing_clearance_hull || !options_.extra_clearance.empty())) {
+    nlp_.AddConstraint(MakeSwingClearanceConstraint(
+        m, options_.swing_clearance_hull ? 0 : problem_.swing_clearance.samples,
+        problem_.swing_clearance.height, options_.extra_clearance));
   }
   if (options_.swing_ends) nlp_.AddConstraint(MakeSwingEndsConstraint(m));
   nlp_.AddConstraint(MakeForceConstraint(m));

@@ -69,6 +69,10 @@ class SrbdPhaseFormulation {
   struct Options {
     /// Keep swinging feet above the terrain between the nodes (swing_clearance).
     bool swing_clearance = true;
+    /// With swing_clearance: the swing pieces' inner Bezier control points on or above the
+    /// swing terrain (swing_clearance_hull; exact on a plane) instead of the samples, which
+    /// then hold only extra_clearance. For a clearance of 0 (the planner: on flat terrain).
+    bool swing_clearance_hull = false;
     /// TOWR's swing regularizer (inner swing nodes on the line between the footholds, mean
     /// swing velocity). Off by default: it slows convergence and forbids swings that go up
     /// before they go forward, which edges need.
