@@ -45,8 +45,9 @@ towr_e2e_solve(120 footholds_stance footholds_side footholds_forward footholds_b
 towr_e2e_script(reproducible_footholds_forward e2e_reproduce
                 ${CMAKE_SOURCE_DIR}/problems/footholds_forward.yaml 120)
 
-# `solve -v` names each stage of the staged plan (stage 0, 1, 2) before its iterations.
-towr_e2e_script(verbose_stages e2e_verbose_stages ${CMAKE_SOURCE_DIR}/problems/heightmap_ledge.yaml
+# `solve -v` names each stage of the staged plan (stage 0, 1, 2) before its iterations
+# (the monoped across the chimney: a terrain with edges, so stage 1 is without clearance).
+towr_e2e_script(verbose_stages e2e_verbose_stages ${CMAKE_SOURCE_DIR}/problems/hopper_chimney.yaml
                 120)
 
 # ANYmal across TOWR's chimney (a 72 degree wall over a pit, friction 0.5) is impossible:
@@ -82,6 +83,20 @@ add_test(NAME e2e_reproducible_anymal_gap_wide
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_fallback.cmake)
 set_tests_properties(e2e_reproducible_anymal_gap_wide PROPERTIES TIMEOUT 600
                      ENVIRONMENT OPENBLAS_CORETYPE=Sandybridge)
+
+# The biped over the slope's crest to (2.1, -0.2) (tests/data/biped_slope_crest.yaml): the
+# slope has no edge, so stage 1 starts with the clearance rows; that solve is still far from
+# feasible at iteration 150 (without the give-up it wandered for 1511), is given up, and
+# stage 1 without the rows and stage 2 plan it (session 20). Nehalem pinned, as for the
+# goldens (this machine's own kernel takes the same path).
+add_test(NAME e2e_edge_free_stage1_given_up
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                 -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/biped_slope_crest.yaml
+                 "-DSTAGES=stage 0: smoothed terrain;stage 1: real terrain, with swing clearance (no edges);stage 1: real terrain, without swing clearance;stage 2: with swing clearance"
+                 -DOUT=${CMAKE_BINARY_DIR}/e2e/edge_free_stage1_given_up
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_verbose_stages.cmake)
+set_tests_properties(e2e_edge_free_stage1_given_up PROPERTIES TIMEOUT 300
+                     ENVIRONMENT OPENBLAS_CORETYPE=Nehalem)
 
 # The biped running up the stairs within 300 iterations (tests/data/biped_run_stairs_budget.yaml):
 # a check round stalled in Ipopt's monotone barrier mode until session 14 (solver option

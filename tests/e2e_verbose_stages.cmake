@@ -1,6 +1,9 @@
 # `solve -v` prints a line naming each solve of the staged plan before its first iteration:
 # "-- stage 0: ...", "-- stage 1: ...", "-- stage 2: ..." in this order, each followed by
-# iteration 0.
+# iteration 0, and the solve exits 0. STAGES (;-list of label beginnings) replaces these three.
+if(NOT DEFINED STAGES)
+  set(STAGES "stage 0: smoothed terrain" "stage 1: real terrain" "stage 2: with swing clearance")
+endif()
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${CLI} solve ${PROBLEM} -o ${OUT} -v --no-render
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -8,7 +11,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "solve ${PROBLEM} -v exited ${rc}:\n${err}")
 endif()
 set(from 0)
-foreach(stage "stage 0: smoothed terrain" "stage 1: real terrain" "stage 2: with swing clearance")
+foreach(stage ${STAGES})
   string(FIND "${err}" "\n-- ${stage}" at)
   if(at LESS from)
     message(FATAL_ERROR "no line '-- ${stage}' after position ${from} in the verbose output:\n${err}")
@@ -17,5 +20,5 @@ foreach(stage "stage 0: smoothed terrain" "stage 1: real terrain" "stage 2: with
   if(NOT rest MATCHES "^\n-- [^\n]*\n +0 ")
     message(FATAL_ERROR "'-- ${stage}' is not followed by iteration 0:\n${err}")
   endif()
-  set(from ${at})
+  math(EXPR from "${at} + 1")
 endforeach()

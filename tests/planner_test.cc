@@ -14,6 +14,7 @@
 #include "problem/problem.h"
 #include "problem/problem_loader.h"
 #include "terrain/terrain.h"
+#include "test_problems.h"
 
 namespace towr {
 namespace {
@@ -87,11 +88,14 @@ TEST(PlanSrbdPhase, LaterSwitchTimeWindowIsHalfOfAWideWindow) {
 }
 
 // Every iteration reported to the progress callback names the solve of the staged plan it
-// belongs to (IterationInfo::stage; `solve -v` prints a line at each change): on the ledge
-// height map stage 0 (smoothed terrain), stage 1 and stage 2 run once each, in this order,
-// each from iteration 0, and their last iterations add up to the summary's count.
-TEST(PlanSrbdPhase, ProgressNamesTheStageOfEveryIteration) {
-  const Problem p = LoadProblem(kProblems + "heightmap_ledge.yaml");
+// belongs to (IterationInfo::stage; `solve -v` prints a line at each change), each from
+// iteration 0, and their last iterations add up to the summary's count. The monoped across
+// the chimney (edges: the wall starts with a step): stage 0 (smoothed terrain), stage 1
+// without and stage 2 with the clearance rows, once each, in this order. The ledge height
+// map (no face steeper than the swing envelope's slope): stage 0, then stage 1 with the
+// clearance rows, and no stage 2 (its fixed-timing plan solves the full problem).
+std::vector<std::pair<std::string, int>> Solves(const std::string& problem) {
+  const Problem p = LoadProblem(kProblems + problem);
   std::vector<std::pair<std::string, int>> solves;  // label, last iteration
   const PlanResult r = Plan(p, [&](const IterationInfo& info) {
     if (solves.empty() || solves.back().first != info.stage) {
@@ -100,12 +104,43 @@ TEST(PlanSrbdPhase, ProgressNamesTheStageOfEveryIteration) {
     }
     solves.back().second = info.iteration;
   });
-  ASSERT_TRUE(r.summary.converged) << r.summary.message;
-  ASSERT_EQ(solves.size(), 3u);
-  EXPECT_EQ(solves[0].first, "stage 0: smoothed terrain, gait 'walk'");
-  EXPECT_EQ(solves[1].first, "stage 1: real terrain, without swing clearance");
-  EXPECT_EQ(solves[2].first, "stage 2: with swing clearance");
-  EXPECT_EQ(solves[0].second + solves[1].second + solves[2].second, r.summary.iterations);
+  EXPECT_TRUE(r.summary.converged) << r.summary.message;
+  int sum = 0;
+  for (const auto& s : solves) sum += s.second;
+  EXPECT_EQ(sum, r.summary.iterations);
+  return solves;
+}
+
+TEST(PlanSrbdPhase, ProgressNamesTheStageOfEveryIteration) {
+  const auto edges = Solves("hopper_chimney.yaml");
+  ASSERT_EQ(edges.size(), 3u);
+  EXPECT_EQ(edges[0].first, "stage 0: smoothed terrain, gait 'hop'");
+  EXPECT_EQ(edges[1].first, "stage 1: real terrain, without swing clearance");
+  EXPECT_EQ(edges[2].first, "stage 2: with swing clearance");
+  const auto smooth = Solves("heightmap_ledge.yaml");
+  ASSERT_EQ(smooth.size(), 2u);
+  EXPECT_EQ(smooth[0].first, "stage 0: smoothed terrain, gait 'walk'");
+  EXPECT_EQ(smooth[1].first, "stage 1: real terrain, with swing clearance (no edges)");
+}
+
+// What counts as a terrain without edges (stage 1 with the clearance rows): planes, the
+// slope (0.7) and a height map of hills; not the block's riser, the stairs, the gap's rims
+// or the chimney's walls, which start with a step.
+TEST(PlanSrbdPhase, EdgeFreeTerrains) {
+  auto edge_free = [](TerrainType t) {
+    const Problem p = testing::TestProblem("hyq", t, 2.0, 1.5, "walk", 3, false);
+    return EdgeFree(p, *MakeTerrain(p.terrain), 5.0);
+  };
+  EXPECT_TRUE(edge_free(TerrainType::kFlat));
+  EXPECT_TRUE(edge_free(TerrainType::kSlope));
+  for (TerrainType t : {TerrainType::kBlock, TerrainType::kStairs, TerrainType::kGap,
+                        TerrainType::kChimney, TerrainType::kChimneyLR})
+    EXPECT_FALSE(edge_free(t)) << TerrainTypeName(t);
+  const Problem hills = LoadProblem(kProblems + "heightmap_hills.yaml");
+  EXPECT_TRUE(EdgeFree(hills, *MakeTerrain(hills.terrain), 5.0));
+  // The slope is steeper than a limit of 0.5.
+  const Problem slope = testing::TestProblem("hyq", TerrainType::kSlope, 2.0, 1.5, "walk", 3, false);
+  EXPECT_FALSE(EdgeFree(slope, *MakeTerrain(slope.terrain), 0.5));
 }
 
 // On flat ground every stage keeps the swings above it through the Bezier control points of

@@ -1,12 +1,14 @@
 #include "planner/planner.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "formulations/srbd_phase/srbd_constraints.h"
 #include "formulations/srbd_phase/srbd_phase.h"
@@ -294,6 +296,24 @@ int Stage0Iterations(const Problem& p) {
 /// Stage 0's CPU time [s], shared with the fallback's stage 0: max_cpu_time / kStage0CpuShare.
 double Stage0CpuTime(const Problem& p) { return p.solver.max_cpu_time / kStage0CpuShare; }
 
+bool EdgeFree(const Problem& problem, const Terrain& terrain, double max_slope) {
+  const TaskBox box = TaskBoxOf(problem);
+  const double step = box.resolution;
+  const int nx = static_cast<int>(std::floor((box.hi.x() - box.lo.x()) / step)) + 1;
+  const int ny = static_cast<int>(std::floor((box.hi.y() - box.lo.y()) / step)) + 1;
+  const double most = max_slope * step;
+  std::vector<double> row(nx), previous(nx);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      row[i] = terrain.Height(box.lo.x() + i * step, box.lo.y() + j * step);
+      if (i > 0 && std::abs(row[i] - row[i - 1]) > most) return false;
+      if (j > 0 && std::abs(row[i] - previous[i]) > most) return false;
+    }
+    std::swap(row, previous);
+  }
+  return true;
+}
+
 /// Stage 0 of the srbd_phase planner: the stage-1 problem (`options`) on a smoothed copy of
 /// the terrain (heights averaged over +-kStage0Smoothing, a C2 B-spline). Edges, steps and
 /// kinks have no gradient (or a jump) in the real terrain, so a foothold or a swing that
@@ -427,39 +447,83 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       if (second->status == kStatusInterrupted) zero->status = kStatusInterrupted;
     }
   }
-  SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);
+  // Whether the later stages have swing-clearance rows at all (swing_clearance.enabled:
+  // auto = on unless the terrain is flat; a swing over flat ground has its nodes above it,
+  // and the check still reports a dip between them).
+  const SwingClearanceConfig::Mode mode = p.swing_clearance.mode;
+  const bool clearance = mode == SwingClearanceConfig::Mode::kOn ||
+                         (mode == SwingClearanceConfig::Mode::kAuto &&
+                          p.terrain.type != TerrainType::kFlat);
   // A converged stage-0 plan starts stage 1, its stance footholds kept on the even ground
   // they stand on (EvenGroundBounds, below): on the smoothed copy a foothold can stand on
   // the ramp that replaces an edge, which on the real terrain is a riser or a rim (the
   // thesis' gap as a 5 m deep parabola: stage 1 then hit the CPU limit; 21 iterations with).
   // A foothold halfway down such a ramp goes to the level its leg reaches, and onto the real
   // terrain's height there (EvenGroundBounds' choose_level, PlaceMovedFootholdsOnTerrain).
-  if (zero && zero->converged) {
-    ApplyBounds(relaxed.nlp(),
-                EvenGroundBounds(relaxed.model(), zero->x, even_ground_regions, true));
-    relaxed.nlp().SetInitialGuess(zero->x);
-    Eigen::VectorXd start = relaxed.nlp().InitialGuess();
-    PlaceMovedFootholdsOnTerrain(relaxed.model(), zero->x, start);
-    relaxed.nlp().SetInitialGuess(start);
-  }
+  auto start_from_stage0 = [&](SrbdPhaseFormulation& f) {
+    if (!zero || !zero->converged) return;
+    ApplyBounds(f.nlp(), EvenGroundBounds(f.model(), zero->x, even_ground_regions, true));
+    f.nlp().SetInitialGuess(zero->x);
+    Eigen::VectorXd start = f.nlp().InitialGuess();
+    PlaceMovedFootholdsOnTerrain(f.model(), zero->x, start);
+    f.nlp().SetInitialGuess(start);
+  };
+  SrbdPhaseFormulation relaxed(p, *terrain, schedule, relaxed_options);
+  start_from_stage0(relaxed);
   if (zero) opt = Remaining(opt, p, *zero);
   // An interrupt during stage 0 ends the solve there (reported as interrupted; the written
   // iterate is then one of the smoothed-terrain problem).
   const bool stopped = zero && zero->status == kStatusInterrupted;
-  SolverResult first =
-      stopped ? *zero
-              : solve(relaxed.nlp(), hull ? "stage 1: flat terrain, swings above it everywhere"
-                                          : "stage 1: real terrain, without swing clearance");
-  if (zero && !stopped) AddEffort(first, *zero);
+  // Where the terrain has no edge (no face steeper than kSwingEnvelopeSlope in the task's
+  // box: slopes, hills, smooth height maps), stage 1 from a converged stage-0 plan has the
+  // clearance rows too, against the slope-limited envelope as in stage 2 (which there is
+  // the terrain itself), and a stage 2 runs only if the plan violates a row of it (with
+  // optimized timing: a swing that moved away from its range-of-motion samples). If that
+  // solve is still far from feasible at iteration kStage0GiveUpIter (the stage-0 rule), it
+  // is given up and stage 1 runs without the rows as on other terrain. Measured in session
+  // 20 (docs/formulation-srbd-phase.md, "Stage 1 with clearance where there is no edge"):
+  // the five such public problems 288 -> 224 iterations; a biped over the slope's crest
+  // wandered for 1511 iterations without the give-up. (A solve that fails otherwise, not by
+  // running out of time, is replaced the same way.)
+  bool clearance_in_stage1 = hull;
+  std::optional<SolverResult> tried;  // that stage 1, when it was given up
+  SolverResult first;
+  if (!stopped && clearance && !hull && zero && zero->converged &&
+      EdgeFree(p, *terrain, kSwingEnvelopeSlope)) {
+    SrbdPhaseFormulation::Options o = relaxed_options;
+    o.swing_clearance = true;
+    o.swing_envelope = SrbdPhaseFormulation::SwingEnvelope::kSlopeLimited;
+    o.swing_envelope_slope = kSwingEnvelopeSlope;
+    SrbdPhaseFormulation cleared(p, *terrain, schedule, o);
+    start_from_stage0(cleared);
+    SolverOptions given_up_early = opt;
+    given_up_early.give_up_iteration = kStage0GiveUpIter;
+    given_up_early.give_up_violation = kStage0GiveUpViolation;
+    SolverResult r = SolveTask(
+        cleared.nlp(), given_up_early,
+        Staged(progress, "stage 1: real terrain, with swing clearance (no edges)"), p);
+    AddEffort(r, *zero);
+    // Kept unless it failed by itself (not out of time, not interrupted).
+    if (r.converged || r.status == kStatusInterrupted || r.status == "Maximum_CpuTime_Exceeded") {
+      clearance_in_stage1 = true;
+      first = r;
+    } else {
+      opt = Remaining(opt, p, r);
+      tried = r;
+    }
+  }
+  if (stopped) {
+    first = *zero;
+  } else if (!clearance_in_stage1 || hull) {
+    first = solve(relaxed.nlp(), hull ? "stage 1: flat terrain, swings above it everywhere"
+                                      : "stage 1: real terrain, without swing clearance");
+    if (tried) AddEffort(first, *tried);  // which includes stage 0's
+    else if (zero) AddEffort(first, *zero);
+  }
   // Default options: no swing-ends rows; measured, they do not make the benchmark set
   // better as a whole (docs/formulation-srbd-phase.md).
-  // swing_clearance.enabled: auto = on unless the terrain is flat (a swing over flat ground
-  // has its nodes above it; the check still reports a dip between them).
   SrbdPhaseFormulation::Options full_options;
-  const SwingClearanceConfig::Mode mode = p.swing_clearance.mode;
-  full_options.swing_clearance =
-      mode == SwingClearanceConfig::Mode::kOn ||
-      (mode == SwingClearanceConfig::Mode::kAuto && p.terrain.type != TerrainType::kFlat);
+  full_options.swing_clearance = clearance;
   full_options.swing_clearance_hull = hull;
   // The swings of stage 2 (and of the check rounds until one adds clearance rows, below)
   // stay above the slope-limited envelope of the terrain (kSwingEnvelopeSlope): the terrain
@@ -510,8 +574,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   if (!out_of_time && full_options.swing_clearance &&
       (!first.converged || first_violation > opt.constr_viol_tol)) {
     opt = Remaining(opt, p, first);
-    result.solver = solve(full.nlp(), hull ? "stage 2: on the stage-1 plan's timing"
-                                           : "stage 2: with swing clearance");
+    result.solver = solve(full.nlp(), clearance_in_stage1 ? "stage 2: on the stage-1 plan's timing"
+                                                          : "stage 2: with swing clearance");
     AddEffort(result.solver, first);
   } else {
     result.solver.max_violation = first_violation;

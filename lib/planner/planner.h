@@ -5,6 +5,7 @@
 #include "output/summary.h"
 #include "output/trajectory.h"
 #include "problem/problem.h"
+#include "terrain/terrain.h"
 #include "verify/verify.h"
 
 namespace towr {
@@ -28,6 +29,12 @@ struct PlanResult {
 /// the default 0.5 s gives 0.25 s and a window of 0.25 s or less is kept whole. A final
 /// switch is then at most window + LaterSwitchTimeWindow(window) from the initial gait.
 double LaterSwitchTimeWindow(double window);
+
+/// Whether `terrain` has no edge over the task's box (the xy box of start, goal and feet that
+/// stage 0 smooths): sampled on that box's grid, no two neighbouring samples along x or y
+/// differ by more than `max_slope` times the spacing. True for planes, slopes, hills and
+/// smooth height maps; false where a step, riser, rim or wall steeper than that is.
+bool EdgeFree(const Problem& problem, const Terrain& terrain, double max_slope);
 
 /// Checks what Plan() would reject before solving: the formulation must be implemented and
 /// the terrain buildable; the gait must resolve. Throws InputError otherwise.
