@@ -1,6 +1,7 @@
 # `solve -v` prints a line naming each solve of the staged plan before its first iteration:
 # "-- stage 0: ...", "-- stage 1: ...", "-- stage 2: ..." in this order, each followed by
-# iteration 0, and the solve exits 0. STAGES (;-list of label beginnings) replaces these three.
+# iteration 0, and the solve exits 0; the last iterations of the solves add up to
+# summary.json's count. STAGES (;-list of label beginnings) replaces these three.
 if(NOT DEFINED STAGES)
   set(STAGES "stage 0: smoothed terrain" "stage 1: real terrain" "stage 2: with swing clearance")
 endif()
@@ -22,3 +23,21 @@ foreach(stage ${STAGES})
   endif()
   math(EXPR from "${at} + 1")
 endforeach()
+# Every solve's last iteration, summed, is the plan's count.
+string(REPLACE "\n" ";" lines "${err}")
+set(sum 0)
+set(last 0)
+foreach(line IN LISTS lines)
+  if(line MATCHES "^-- ")
+    math(EXPR sum "${sum} + ${last}")
+    set(last 0)
+  elseif(line MATCHES "^ +([0-9]+) ")
+    set(last ${CMAKE_MATCH_1})
+  endif()
+endforeach()
+math(EXPR sum "${sum} + ${last}")
+file(READ ${OUT}/summary.json json)
+string(JSON iterations GET "${json}" iterations)
+if(NOT sum EQUAL iterations)
+  message(FATAL_ERROR "the solves' iterations add up to ${sum}, summary.json says ${iterations}")
+endif()

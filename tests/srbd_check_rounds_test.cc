@@ -171,10 +171,17 @@ TEST(SwingClearanceHull, ControlPointsBoundEverySwingFromBelow) {
       }
     return low;
   };
+  // Two rows per inner swing node (b2 of the piece before it, b1 of the piece after it);
+  // none at the footholds: every swing of this task lies between two stances.
+  int inner_nodes = 0;
+  for (int i = 0; i < m.num_feet(); ++i)
+    for (const auto& phase : m.motion[i].phases())
+      if (!phase.constant) inner_nodes += phase.polys - 1;
+  ASSERT_GT(inner_nodes, 0);
+  EXPECT_EQ(set->rows(), 2 * inner_nodes);
   Eigen::VectorXd x = f.nlp().InitialGuess();
   Eigen::VectorXd g(set->rows());
   set->Evaluate(x, g);
-  ASSERT_GT(g.size(), 0);
   EXPECT_GE(g.minCoeff(), 0.0);  // the guess lifts every swing
   EXPECT_GE(lowest_swing(x), -1e-12);
 

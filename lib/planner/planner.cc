@@ -480,11 +480,12 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // the terrain itself), and a stage 2 runs only if the plan violates a row of it (with
   // optimized timing: a swing that moved away from its range-of-motion samples). If that
   // solve is still far from feasible at iteration kStage0GiveUpIter (the stage-0 rule), it
-  // is given up and stage 1 runs without the rows as on other terrain. Measured in session
-  // 20 (docs/formulation-srbd-phase.md, "Stage 1 with clearance where there is no edge"):
-  // the five such public problems 288 -> 224 iterations; a biped over the slope's crest
-  // wandered for 1511 iterations without the give-up. (A solve that fails otherwise, not by
-  // running out of time, is replaced the same way.)
+  // is given up and stage 1 runs without the rows as on other terrain; so it is when that
+  // solve fails otherwise or uses its share of the budget (stage 0's iterations, half the
+  // time left). Measured in session 20 (docs/formulation-srbd-phase.md, "Stage 1 with
+  // clearance where there is no edge"): the five such public problems 288 -> 224
+  // iterations; a biped over the slope's crest wandered for 1511 iterations without the
+  // give-up.
   bool clearance_in_stage1 = hull;
   std::optional<SolverResult> tried;  // that stage 1, when it was given up
   SolverResult first;
@@ -496,15 +497,21 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     o.swing_envelope_slope = kSwingEnvelopeSlope;
     SrbdPhaseFormulation cleared(p, *terrain, schedule, o);
     start_from_stage0(cleared);
-    SolverOptions given_up_early = opt;
-    given_up_early.give_up_iteration = kStage0GiveUpIter;
-    given_up_early.give_up_violation = kStage0GiveUpViolation;
+    // A try: at most stage 0's iterations and half the time left, given up like stage 0.
+    SolverOptions try_opt = opt;
+    try_opt.max_iter = std::min(opt.max_iter, Stage0Iterations(p));
+    try_opt.max_cpu_time = 0.5 * opt.max_cpu_time;
+    try_opt.give_up_iteration = kStage0GiveUpIter;
+    try_opt.give_up_violation = kStage0GiveUpViolation;
     SolverResult r = SolveTask(
-        cleared.nlp(), given_up_early,
+        cleared.nlp(), try_opt,
         Staged(progress, "stage 1: real terrain, with swing clearance (no edges)"), p);
     AddEffort(r, *zero);
-    // Kept unless it failed by itself (not out of time, not interrupted).
-    if (r.converged || r.status == kStatusInterrupted || r.status == "Maximum_CpuTime_Exceeded") {
+    // Kept if it converged or was interrupted, or if nothing is left for stage 1 without
+    // the rows (1 s and 1 iteration, as for any stage).
+    const bool left = p.solver.max_cpu_time - r.cpu_time_s >= 1.0 &&
+                      p.solver.max_iter - r.iterations >= 1;
+    if (r.converged || r.status == kStatusInterrupted || !left) {
       clearance_in_stage1 = true;
       first = r;
     } else {
@@ -574,8 +581,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   if (!out_of_time && full_options.swing_clearance &&
       (!first.converged || first_violation > opt.constr_viol_tol)) {
     opt = Remaining(opt, p, first);
-    result.solver = solve(full.nlp(), clearance_in_stage1 ? "stage 2: on the stage-1 plan's timing"
-                                                          : "stage 2: with swing clearance");
+    result.solver = solve(full.nlp(), clearance_in_stage1 && first.converged
+                                          ? "stage 2: on the stage-1 plan's timing"
+                                          : "stage 2: with swing clearance");
     AddEffort(result.solver, first);
   } else {
     result.solver.max_violation = first_violation;

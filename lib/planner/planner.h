@@ -31,9 +31,11 @@ struct PlanResult {
 double LaterSwitchTimeWindow(double window);
 
 /// Whether `terrain` has no edge over the task's box (the xy box of start, goal and feet that
-/// stage 0 smooths): sampled on that box's grid, no two neighbouring samples along x or y
-/// differ by more than `max_slope` times the spacing. True for planes, slopes, hills and
-/// smooth height maps; false where a step, riser, rim or wall steeper than that is.
+/// stage 0 smooths): sampled on that box's grid (1 cm, coarser for large tasks), no two
+/// neighbouring samples along x or y differ by more than `max_slope` times the spacing, the
+/// rule by which the slope-limited swing envelope finds its edges. True for planes, slopes,
+/// hills and smooth height maps; false at the public terrains' steps, risers, rims and walls.
+/// A step lower than `max_slope` cells, or a feature narrower than one, is not seen.
 bool EdgeFree(const Problem& problem, const Terrain& terrain, double max_slope);
 
 /// Checks what Plan() would reject before solving: the formulation must be implemented and

@@ -464,6 +464,71 @@ class SwingClearanceConstraint : public ConstraintSet {
 };
 
 // ---------------------------------------------------------------------------------------
+/// A Bezier control point b_i (i = 0..3) of one piece of a phase spline at x: its value, its
+/// derivative w.r.t. the piece's duration T, its weights over the piece's (x0, v0, x1, v1),
+/// and dT / d(timing variable m). Rows on control points (forces, swing clearance) keep the
+/// whole cubic piece inside a convex set.
+struct BezierPoint {
+  Vec3 value, d_value_dT;
+  double c[4];
+  std::vector<double> d_T;
+};
+
+/// Evaluates control points of one spline after another at one x (the phase durations are
+/// computed once per spline; callers group their points by spline).
+class BezierPoints {
+ public:
+  void Evaluate(const PhaseSpline& spline, const Eigen::VectorXd& x, int segment, int bezier,
+                BezierPoint& pt) {
+    if (spline_ != &spline) {
+      spline.Durations(x, dur_);
+      spline_ = &spline;
+    }
+    const auto& seg = spline.segments()[segment];
+    pt.d_T.resize(spline.num_timing_vars());
+    d_t0_.resize(spline.num_timing_vars());
+    double t0, T;
+    spline.SegmentTiming(dur_, segment, t0, T, d_t0_.data(), pt.d_T.data());
+    const BezierWeights bw = ComputeBezierWeights(T);
+    const Vec3 q[4] = {spline.NodePos(x, seg.node0), spline.NodeVel(x, seg.node0),
+                       spline.NodePos(x, seg.node1), spline.NodeVel(x, seg.node1)};
+    pt.value.setZero();
+    pt.d_value_dT.setZero();
+    for (int j = 0; j < 4; ++j) {
+      pt.c[j] = bw.c[bezier][j];
+      pt.value += bw.c[bezier][j] * q[j];
+      pt.d_value_dT += bw.dT[bezier][j] * q[j];
+    }
+  }
+
+ private:
+  const PhaseSpline* spline_ = nullptr;
+  std::vector<double> dur_, d_t0_;
+};
+
+/// Jacobian entries of a . b for control point pt of `segment` (a fixed direction): the
+/// piece's node positions and velocities (EmitBezierNodes), then the spline's timing
+/// variables (EmitBezierTiming); a row may write its own entries between the two.
+void EmitBezierNodes(JacobianWriter& jac, int row, const PhaseSpline& spline, int segment,
+                     const BezierPoint& pt, const Vec3& a) {
+  const auto& seg = spline.segments()[segment];
+  const int nodes[2] = {seg.node0, seg.node1};
+  for (int q = 0; q < 2; ++q) {
+    const auto& node = spline.nodes()[nodes[q]];
+    if (node.pos_var >= 0)
+      for (int d = 0; d < 3; ++d) jac.Add(row, node.pos_var + d, a[d] * pt.c[2 * q]);
+    if (node.vel_var >= 0)
+      for (int d = 0; d < 3; ++d) jac.Add(row, node.vel_var + d, a[d] * pt.c[2 * q + 1]);
+  }
+}
+
+void EmitBezierTiming(JacobianWriter& jac, int row, const PhaseSpline& spline,
+                      const BezierPoint& pt, const Vec3& a) {
+  for (int m = 0; m < spline.num_timing_vars(); ++m)
+    jac.Add(row, spline.timing_vars()[m], a.dot(pt.d_value_dT) * pt.d_T[m]);
+}
+
+// ---------------------------------------------------------------------------------------
 class SwingHullConstraint : public ConstraintSet {
  public:
   explicit SwingHullConstraint(const SrbdModel& m) : ConstraintSet("swing_clearance_hull", 0), m_(m) {
@@ -473,7 +538,8 @@ class SwingHullConstraint : public ConstraintSet {
       for (int s = 0; s < static_cast<int>(segs.size()); ++s) {
         if (segs[s].constant) continue;
         // b1 and b2 belong to the piece's end nodes; at a stance node (lift-off, touch-down)
-        // the control point is the foothold itself, which stands on the terrain by its own row.
+        // the velocity is zero and the control point is the foothold itself, which stands on
+        // the terrain by its own row.
         if (!spline.NodeIsConstant(segs[s].node0)) points_.push_back({i, s, 1});
         if (!spline.NodeIsConstant(segs[s].node1)) points_.push_back({i, s, 2});
       }
@@ -493,34 +559,25 @@ class SwingHullConstraint : public ConstraintSet {
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
-    Scratch sc;
-    Point pt;
+    BezierPoints eval;
+    BezierPoint pt;
     for (size_t r = 0; r < points_.size(); ++r) {
-      Compute(x, points_[r], sc, pt);
-      g[r] = pt.b.z() - m_.SwingTerrain().Height(pt.b.x(), pt.b.y());
+      const PointRef& ref = points_[r];
+      eval.Evaluate(m_.motion[ref.foot], x, ref.segment, ref.bezier, pt);
+      g[r] = pt.value.z() - m_.SwingTerrain().Height(pt.value.x(), pt.value.y());
     }
   }
 
   void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
-    Scratch sc;
-    Point pt;
+    BezierPoints eval;
+    BezierPoint pt;
     for (size_t r = 0; r < points_.size(); ++r) {
       const PointRef& ref = points_[r];
-      Compute(x, ref, sc, pt);
-      const auto& spline = m_.motion[ref.foot];
-      const auto& seg = spline.segments()[ref.segment];
-      const Eigen::Vector2d grad = m_.SwingTerrain().Gradient(pt.b.x(), pt.b.y());
+      eval.Evaluate(m_.motion[ref.foot], x, ref.segment, ref.bezier, pt);
+      const Eigen::Vector2d grad = m_.SwingTerrain().Gradient(pt.value.x(), pt.value.y());
       const Vec3 a(-grad.x(), -grad.y(), 1.0);  // d g / d b
-      const int nodes[2] = {seg.node0, seg.node1};
-      for (int q = 0; q < 2; ++q) {
-        const auto& node = spline.nodes()[nodes[q]];
-        if (node.pos_var >= 0)
-          for (int d = 0; d < 3; ++d) jac.Add(r, node.pos_var + d, a[d] * pt.c[2 * q]);
-        if (node.vel_var >= 0)
-          for (int d = 0; d < 3; ++d) jac.Add(r, node.vel_var + d, a[d] * pt.c[2 * q + 1]);
-      }
-      for (int k = 0; k < spline.num_timing_vars(); ++k)
-        jac.Add(r, spline.timing_vars()[k], a.dot(pt.db_dT) * pt.d_T[k]);
+      EmitBezierNodes(jac, static_cast<int>(r), m_.motion[ref.foot], ref.segment, pt, a);
+      EmitBezierTiming(jac, static_cast<int>(r), m_.motion[ref.foot], pt, a);
     }
   }
 
@@ -528,38 +585,6 @@ class SwingHullConstraint : public ConstraintSet {
   struct PointRef {
     int foot, segment, bezier;
   };
-  struct Point {
-    Vec3 b, db_dT;
-    double c[4];
-    std::vector<double> d_T;
-  };
-  struct Scratch {
-    int foot = -1;
-    std::vector<double> dur, d_t0;
-  };
-
-  void Compute(const Eigen::VectorXd& x, const PointRef& ref, Scratch& sc, Point& pt) const {
-    const auto& spline = m_.motion[ref.foot];
-    const auto& seg = spline.segments()[ref.segment];
-    if (sc.foot != ref.foot) {  // points are grouped by foot
-      spline.Durations(x, sc.dur);
-      sc.foot = ref.foot;
-    }
-    pt.d_T.resize(spline.num_timing_vars());
-    sc.d_t0.resize(spline.num_timing_vars());
-    double t0, T;
-    spline.SegmentTiming(sc.dur, ref.segment, t0, T, sc.d_t0.data(), pt.d_T.data());
-    const BezierWeights bw = ComputeBezierWeights(T);
-    const Vec3 q[4] = {spline.NodePos(x, seg.node0), spline.NodeVel(x, seg.node0),
-                       spline.NodePos(x, seg.node1), spline.NodeVel(x, seg.node1)};
-    pt.b.setZero();
-    pt.db_dT.setZero();
-    for (int j = 0; j < 4; ++j) {
-      pt.c[j] = bw.c[ref.bezier][j];
-      pt.b += bw.c[ref.bezier][j] * q[j];
-      pt.db_dT += bw.dT[ref.bezier][j] * q[j];
-    }
-  }
 
   const SrbdModel& m_;
   std::vector<PointRef> points_;
@@ -667,29 +692,29 @@ class ForceConstraint : public ConstraintSet {
   }
 
   void Evaluate(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g) const override {
-    Scratch sc;
+    BezierPoints eval;
     Point pt;
     for (size_t k = 0; k < points_.size(); ++k) {
-      Compute(x, points_[k], sc, pt);
+      Compute(x, points_[k], eval, pt);
+      const Vec3& f = pt.b.value;
       const double mu = m_.terrain.friction();
-      const double fn = pt.f.dot(pt.n);
+      const double fn = f.dot(pt.n);
       g[5 * k] = fn;
-      g[5 * k + 1] = pt.f.dot(pt.t1) - mu * fn;
-      g[5 * k + 2] = -pt.f.dot(pt.t1) - mu * fn;
-      g[5 * k + 3] = pt.f.dot(pt.t2) - mu * fn;
-      g[5 * k + 4] = -pt.f.dot(pt.t2) - mu * fn;
+      g[5 * k + 1] = f.dot(pt.t1) - mu * fn;
+      g[5 * k + 2] = -f.dot(pt.t1) - mu * fn;
+      g[5 * k + 3] = f.dot(pt.t2) - mu * fn;
+      g[5 * k + 4] = -f.dot(pt.t2) - mu * fn;
     }
   }
 
   void Jacobian(const Eigen::VectorXd& x, JacobianWriter& jac) const override {
     const double mu = m_.terrain.friction();
-    Scratch sc;
+    BezierPoints eval;
     Point pt;
     for (size_t k = 0; k < points_.size(); ++k) {
       const PointRef& ref = points_[k];
-      Compute(x, ref, sc, pt);
+      Compute(x, ref, eval, pt);
       const auto& spline = m_.force[ref.foot];
-      const auto& seg = spline.segments()[ref.segment];
       const Vec3 p = m_.motion[ref.foot].NodePos(x, ref.stance_node);
       const auto Jn = m_.terrain.NormalJacobian(p.x(), p.y());
       const auto Jt1 = m_.terrain.TangentXJacobian(p.x(), p.y());
@@ -699,23 +724,14 @@ class ForceConstraint : public ConstraintSet {
                    -pt.t2 - mu * pt.n};
       Eigen::Matrix<double, 3, 2> da[5] = {Jn, Jt1 - mu * Jn, -Jt1 - mu * Jn, Jt2 - mu * Jn,
                                           -Jt2 - mu * Jn};
-      const int nodes[2] = {seg.node0, seg.node1};
       const int foot_var = m_.motion[ref.foot].nodes()[ref.stance_node].pos_var;
       for (int r = 0; r < 5; ++r) {
         const int row = 5 * k + r;
-        for (int q = 0; q < 2; ++q) {
-          const auto& node = spline.nodes()[nodes[q]];
-          if (node.pos_var >= 0)
-            for (int d = 0; d < 3; ++d) jac.Add(row, node.pos_var + d, a[r][d] * pt.c[2 * q]);
-          if (node.vel_var >= 0)
-            for (int d = 0; d < 3; ++d)
-              jac.Add(row, node.vel_var + d, a[r][d] * pt.c[2 * q + 1]);
-        }
-        const Eigen::Vector2d dxy = da[r].transpose() * pt.f;
+        EmitBezierNodes(jac, row, spline, ref.segment, pt.b, a[r]);
+        const Eigen::Vector2d dxy = da[r].transpose() * pt.b.value;
         jac.Add(row, foot_var, dxy.x());
         jac.Add(row, foot_var + 1, dxy.y());
-        for (int m = 0; m < spline.num_timing_vars(); ++m)
-          jac.Add(row, spline.timing_vars()[m], a[r].dot(pt.df_dT) * pt.d_T[m]);
+        EmitBezierTiming(jac, row, spline, pt.b, a[r]);
       }
     }
   }
@@ -725,38 +741,13 @@ class ForceConstraint : public ConstraintSet {
     int foot, segment, bezier, stance_node;
   };
   struct Point {
-    Vec3 f, df_dT, n, t1, t2;
-    double c[4];
-    std::vector<double> d_T;
+    BezierPoint b;  ///< the force control point
+    Vec3 n, t1, t2;  ///< the terrain's frame under the stance foot
   };
 
-  /// Per-call buffers: the phase durations of the foot last seen and timing derivatives.
-  struct Scratch {
-    int foot = -1;
-    std::vector<double> dur, d_t0;
-  };
-
-  void Compute(const Eigen::VectorXd& x, const PointRef& ref, Scratch& sc, Point& pt) const {
-    const auto& spline = m_.force[ref.foot];
-    const auto& seg = spline.segments()[ref.segment];
-    if (sc.foot != ref.foot) {  // points are grouped by foot
-      spline.Durations(x, sc.dur);
-      sc.foot = ref.foot;
-    }
-    pt.d_T.resize(spline.num_timing_vars());
-    sc.d_t0.resize(spline.num_timing_vars());
-    double t0, T;
-    spline.SegmentTiming(sc.dur, ref.segment, t0, T, sc.d_t0.data(), pt.d_T.data());
-    const BezierWeights bw = ComputeBezierWeights(T);
-    const Vec3 q[4] = {spline.NodePos(x, seg.node0), spline.NodeVel(x, seg.node0),
-                       spline.NodePos(x, seg.node1), spline.NodeVel(x, seg.node1)};
-    pt.f.setZero();
-    pt.df_dT.setZero();
-    for (int j = 0; j < 4; ++j) {
-      pt.c[j] = bw.c[ref.bezier][j];
-      pt.f += bw.c[ref.bezier][j] * q[j];
-      pt.df_dT += bw.dT[ref.bezier][j] * q[j];
-    }
+  void Compute(const Eigen::VectorXd& x, const PointRef& ref, BezierPoints& eval,
+               Point& pt) const {
+    eval.Evaluate(m_.force[ref.foot], x, ref.segment, ref.bezier, pt.b);
     const Vec3 p = m_.motion[ref.foot].NodePos(x, ref.stance_node);
     pt.n = m_.terrain.Normal(p.x(), p.y());
     pt.t1 = m_.terrain.TangentX(p.x(), p.y());

@@ -78,10 +78,10 @@ std::unique_ptr<ConstraintSet> MakeSwingClearanceConstraint(
     const SrbdModel& m, int samples, double clearance, const std::vector<PiecePoint>& extra = {});
 
 /// Swing polynomials above a plane everywhere: the inner Bezier control points of every
-/// swing piece (b1 = x0 + v0 T/3 where x0 is an inner swing node, b2 = x1 - v1 T/3 where x1
-/// is one) on or above the swing terrain, b_z - h(b_xy) >= 0 [m]. The piece's other control
-/// points are stance footholds, which stand on the terrain (MakeTerrainConstraint) or inner
-/// swing nodes, which stay above it. On a plane h, p_z(t) - h(p_xy(t)) is a cubic whose
+/// swing piece (b1 = x0 + v0 T/3 unless x0 is a stance node, b2 = x1 - v1 T/3 unless x1 is
+/// one) on or above the swing terrain, b_z - h(b_xy) >= 0 [m]. At a stance node the
+/// velocity is zero and the control point is the foothold, which stands on the terrain
+/// (MakeTerrainConstraint); the piece's end nodes have terrain rows of their own. On a plane h, p_z(t) - h(p_xy(t)) is a cubic whose
 /// control points are those of the foot minus h, so by the convex hull property the whole
 /// swing stays above the plane (the clearance of the force pieces' MakeForceConstraint,
 /// applied to the feet). On other terrain the rows are a condition at the control points only.
