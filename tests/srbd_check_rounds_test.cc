@@ -25,6 +25,14 @@ struct StandingTask {
   SrbdPhaseFormulation formulation;
 };
 
+/// The first swing piece of `foot`'s motion spline, or -1.
+int FirstSwingPiece(const SrbdModel& m, int foot) {
+  const auto& segs = m.motion[foot].segments();
+  for (int s = 0; s < static_cast<int>(segs.size()); ++s)
+    if (!segs[s].constant) return s;
+  return -1;
+}
+
 TEST(RangeOfMotionExcess, NoneAtTheNominalStance) {
   StandingTask task;
   const Eigen::VectorXd x = task.formulation.nlp().InitialGuess();
@@ -96,9 +104,7 @@ TEST(ClearanceExcess, FindsASwingThroughTheGround) {
   Eigen::VectorXd x = task.formulation.nlp().InitialGuess();
   // Foot L's first swing: its inner node 0.2 m down, i.e. 0.1 m below the ground.
   const auto& segs = m.motion[0].segments();
-  int s0 = -1;
-  for (int s = 0; s < static_cast<int>(segs.size()) && s0 < 0; ++s)
-    if (!segs[s].constant) s0 = s;
+  const int s0 = FirstSwingPiece(m, 0);
   ASSERT_GE(s0, 0);
   ASSERT_EQ(segs[s0].count, 2);
   const int node = segs[s0].node1;
@@ -186,9 +192,7 @@ TEST(SwingClearanceHull, ControlPointsBoundEverySwingFromBelow) {
   EXPECT_GE(lowest_swing(x), -1e-12);
 
   const auto& segs = m.motion[0].segments();
-  int s0 = -1;
-  for (int s = 0; s < static_cast<int>(segs.size()) && s0 < 0; ++s)
-    if (!segs[s].constant) s0 = s;
+  const int s0 = FirstSwingPiece(m, 0);
   ASSERT_GE(s0, 0);
   ASSERT_EQ(segs[s0].count, 2);
   const auto& node = m.motion[0].nodes()[segs[s0].node1];
