@@ -154,25 +154,27 @@ TEST(SrbdJacobianSlopeLimitedEnvelope, MatchesFiniteDifferences) {
 /// The swing rows of flat ground (swing_clearance_hull: the swing pieces' inner Bezier
 /// control points), with extra sampled clearance points beside them, on every robot and
 /// terrain (the terrain's gradient enters where it is not flat), fixed and optimized timing.
-TEST(SrbdJacobianSwingHull, MatchesFiniteDifferencesAndKeepsItsPattern) {
-  for (const Case& c : AllCases()) {
-    const Problem problem = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2,
-                                                 c.robot == "monoped" ? "hop" : "walk", 2,
-                                                 c.timing);
-    const auto terrain = MakeTerrain(problem.terrain);
-    SrbdPhaseFormulation::Options o = AllConstraints();
-    o.swing_clearance_hull = true;
-    SrbdPhaseFormulation f(problem, *terrain, problem.gait.phases, o);
-    std::vector<std::string> names;
-    for (const auto& set : f.nlp().constraints()) names.push_back(set->name());
-    EXPECT_NE(std::find(names.begin(), names.end(), "swing_clearance_hull"), names.end());
-    EXPECT_NE(std::find(names.begin(), names.end(), "swing_clearance"), names.end());
-    const std::string what = c.robot + " " + TerrainTypeName(c.terrain) +
-                             (c.timing ? " timing: " : " fixed: ");
-    ExpectJacobianMatches(f.nlp(), RandomPoint(f.nlp(), 7), what);
-    ExpectPatternAt(f.nlp(), RandomPoint(f.nlp(), 8));
-  }
+class SrbdJacobianSwingHull : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SrbdJacobianSwingHull, MatchesFiniteDifferencesAndKeepsItsPattern) {
+  const Case& c = GetParam();
+  const Problem problem = testing::TestProblem(c.robot, c.terrain, 1.6, 1.2,
+                                               c.robot == "monoped" ? "hop" : "walk", 2,
+                                               c.timing);
+  const auto terrain = MakeTerrain(problem.terrain);
+  SrbdPhaseFormulation::Options o = AllConstraints();
+  o.swing_clearance_hull = true;
+  SrbdPhaseFormulation f(problem, *terrain, problem.gait.phases, o);
+  std::vector<std::string> names;
+  for (const auto& set : f.nlp().constraints()) names.push_back(set->name());
+  EXPECT_NE(std::find(names.begin(), names.end(), "swing_clearance_hull"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "swing_clearance"), names.end());
+  ExpectJacobianMatches(f.nlp(), RandomPoint(f.nlp(), 7));
+  ExpectPatternAt(f.nlp(), RandomPoint(f.nlp(), 8));
 }
+
+INSTANTIATE_TEST_SUITE_P(AllConstraints, SrbdJacobianSwingHull, ::testing::ValuesIn(AllCases()),
+                         CaseName);
 
 /// The planner's stage 2 and check rounds are built on the stage-1 plan's timing
 /// (`Schedule(x)`): the same variables, each switch time's window centred on its value at x,
