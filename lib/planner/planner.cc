@@ -1,7 +1,6 @@
 #include "planner/planner.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -298,20 +297,7 @@ double Stage0CpuTime(const Problem& p) { return p.solver.max_cpu_time / kStage0C
 
 bool EdgeFree(const Problem& problem, const Terrain& terrain, double max_slope) {
   const TaskBox box = TaskBoxOf(problem);
-  const double step = box.resolution;
-  const int nx = static_cast<int>(std::floor((box.hi.x() - box.lo.x()) / step)) + 1;
-  const int ny = static_cast<int>(std::floor((box.hi.y() - box.lo.y()) / step)) + 1;
-  const double most = max_slope * step;
-  std::vector<double> row(nx), previous(nx);
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      row[i] = terrain.Height(box.lo.x() + i * step, box.lo.y() + j * step);
-      if (i > 0 && std::abs(row[i] - row[i - 1]) > most) return false;
-      if (j > 0 && std::abs(row[i] - previous[i]) > most) return false;
-    }
-    std::swap(row, previous);
-  }
-  return true;
+  return !FootholdRegions(terrain, box.lo, box.hi, box.resolution, max_slope, 0.0).has_edges();
 }
 
 /// Stage 0 of the srbd_phase planner: the stage-1 problem (`options`) on a smoothed copy of
@@ -447,13 +433,26 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       if (second->status == kStatusInterrupted) zero->status = kStatusInterrupted;
     }
   }
-  // Whether the later stages have swing-clearance rows at all (swing_clearance.enabled:
-  // auto = on unless the terrain is flat; a swing over flat ground has its nodes above it,
-  // and the check still reports a dip between them).
+  // Default options: no swing-ends rows; measured, they do not make the benchmark set
+  // better as a whole (docs/formulation-srbd-phase.md).
+  SrbdPhaseFormulation::Options full_options;
+  // swing_clearance.enabled: auto = on unless the terrain is flat (a swing over flat ground
+  // has its nodes above it; the check still reports a dip between them).
   const SwingClearanceConfig::Mode mode = p.swing_clearance.mode;
-  const bool clearance = mode == SwingClearanceConfig::Mode::kOn ||
-                         (mode == SwingClearanceConfig::Mode::kAuto &&
-                          p.terrain.type != TerrainType::kFlat);
+  full_options.swing_clearance =
+      mode == SwingClearanceConfig::Mode::kOn ||
+      (mode == SwingClearanceConfig::Mode::kAuto && p.terrain.type != TerrainType::kFlat);
+  full_options.swing_clearance_hull = hull;
+  // The swings of stage 2 (and of the check rounds until one adds clearance rows, below)
+  // stay above the slope-limited envelope of the terrain (kSwingEnvelopeSlope): the terrain
+  // itself wherever it is no steeper, a ramp in front of every step and steeper face, so a
+  // clearance row at a riser has a gradient that says how far back the swing must stay
+  // (the terrain's own height is flat up to the riser). Measured in session 9: anymal_stairs
+  // 255 -> 137 iterations, 43 -> 44 of the issue-6 sweep's 60 goals.
+  using SwingEnvelope = SrbdPhaseFormulation::SwingEnvelope;
+  full_options.swing_envelope =
+      full_options.swing_clearance ? SwingEnvelope::kSlopeLimited : SwingEnvelope::kNone;
+  full_options.swing_envelope_slope = kSwingEnvelopeSlope;
   // A converged stage-0 plan starts stage 1, its stance footholds kept on the even ground
   // they stand on (EvenGroundBounds, below): on the smoothed copy a foothold can stand on
   // the ramp that replaces an edge, which on the real terrain is a riser or a rim (the
@@ -486,16 +485,13 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // clearance where there is no edge"): the five such public problems 288 -> 224
   // iterations; a biped over the slope's crest wandered for 1511 iterations without the
   // give-up.
-  bool clearance_in_stage1 = hull;
-  std::optional<SolverResult> tried;  // that stage 1, when it was given up
+  bool kept_try = false;               // stage 1 is that try
+  std::optional<SolverResult> tried;  // that try, when it was dropped
   SolverResult first;
-  if (!stopped && clearance && !hull && zero && zero->converged &&
+  if (!stopped && full_options.swing_clearance && !hull && zero && zero->converged &&
       EdgeFree(p, *terrain, kSwingEnvelopeSlope)) {
-    SrbdPhaseFormulation::Options o = relaxed_options;
-    o.swing_clearance = true;
-    o.swing_envelope = SrbdPhaseFormulation::SwingEnvelope::kSlopeLimited;
-    o.swing_envelope_slope = kSwingEnvelopeSlope;
-    SrbdPhaseFormulation cleared(p, *terrain, schedule, o);
+    // The full problem (as stage 2's, on the gait's schedule and window).
+    SrbdPhaseFormulation cleared(p, *terrain, schedule, full_options);
     start_from_stage0(cleared);
     // A try: at most stage 0's iterations and half the time left, given up like stage 0.
     SolverOptions try_opt = opt;
@@ -512,7 +508,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     const bool left = p.solver.max_cpu_time - r.cpu_time_s >= 1.0 &&
                       p.solver.max_iter - r.iterations >= 1;
     if (r.converged || r.status == kStatusInterrupted || !left) {
-      clearance_in_stage1 = true;
+      kept_try = true;
       first = r;
     } else {
       opt = Remaining(opt, p, r);
@@ -521,27 +517,13 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   }
   if (stopped) {
     first = *zero;
-  } else if (!clearance_in_stage1 || hull) {
+  } else if (!kept_try) {
     first = solve(relaxed.nlp(), hull ? "stage 1: flat terrain, swings above it everywhere"
                                       : "stage 1: real terrain, without swing clearance");
     if (tried) AddEffort(first, *tried);  // which includes stage 0's
     else if (zero) AddEffort(first, *zero);
   }
-  // Default options: no swing-ends rows; measured, they do not make the benchmark set
-  // better as a whole (docs/formulation-srbd-phase.md).
-  SrbdPhaseFormulation::Options full_options;
-  full_options.swing_clearance = clearance;
-  full_options.swing_clearance_hull = hull;
-  // The swings of stage 2 (and of the check rounds until one adds clearance rows, below)
-  // stay above the slope-limited envelope of the terrain (kSwingEnvelopeSlope): the terrain
-  // itself wherever it is no steeper, a ramp in front of every step and steeper face, so a
-  // clearance row at a riser has a gradient that says how far back the swing must stay
-  // (the terrain's own height is flat up to the riser). Measured in session 9: anymal_stairs
-  // 255 -> 137 iterations, 43 -> 44 of the issue-6 sweep's 60 goals.
-  using SwingEnvelope = SrbdPhaseFormulation::SwingEnvelope;
-  full_options.swing_envelope =
-      full_options.swing_clearance ? SwingEnvelope::kSlopeLimited : SwingEnvelope::kNone;
-  full_options.swing_envelope_slope = kSwingEnvelopeSlope;
+  const bool clearance_in_stage1 = hull || kept_try;
   // Stage 2 and the check rounds take the converged stage-1 plan's timing as their initial
   // schedule (with fixed timing it is the gait's): each switch time's window is centred on
   // where stage 1 put it (not on the gait's initial time, whose window stage 1 may have used

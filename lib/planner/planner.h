@@ -32,8 +32,9 @@ double LaterSwitchTimeWindow(double window);
 
 /// Whether `terrain` has no edge over the task's box (the xy box of start, goal and feet that
 /// stage 0 smooths): sampled on that box's grid (1 cm, coarser for large tasks), no two
-/// neighbouring samples along x or y differ by more than `max_slope` times the spacing, the
-/// rule by which the slope-limited swing envelope finds its edges. True for planes, slopes,
+/// neighbouring samples along x or y differ by more than `max_slope` times the spacing
+/// (FootholdRegions' edges), the rule by which the slope-limited swing envelope finds its
+/// edges. True for planes, slopes,
 /// hills and smooth height maps; false at the public terrains' steps, risers, rims and walls.
 /// A step lower than `max_slope` cells, or a feature narrower than one, is not seen.
 bool EdgeFree(const Problem& problem, const Terrain& terrain, double max_slope);
