@@ -1,7 +1,8 @@
 # `solve -v` prints a line naming each solve of the staged plan before its first iteration:
 # "-- stage 0: ...", "-- stage 1: ...", "-- stage 2: ..." in this order, each followed by
 # iteration 0, and the solve exits 0; the last iterations of the solves add up to
-# summary.json's count. STAGES (;-list of label beginnings) replaces these three.
+# summary.json's count, and its `solves` has each of them. STAGES (;-list of label
+# beginnings) replaces these three.
 if(NOT DEFINED STAGES)
   set(STAGES "stage 0: smoothed terrain" "stage 1: real terrain" "stage 2: with swing clearance")
 endif()
@@ -23,21 +24,48 @@ foreach(stage ${STAGES})
   endif()
   math(EXPR from "${at} + 1")
 endforeach()
-# Every solve's last iteration, summed, is the plan's count.
-string(REPLACE "\n" ";" lines "${err}")
+# Every solve's last iteration, summed, is the plan's count; summary.json's `solves` lists
+# the same solves with the same labels and iterations.
+# (A check round's label has semicolons, which CMake lists split at.)
+string(REPLACE ";" "<semicolon>" lines "${err}")
+string(REPLACE "\n" ";" lines "${lines}")
 set(sum 0)
 set(last 0)
+set(labels "")
+set(counts "")
 foreach(line IN LISTS lines)
-  if(line MATCHES "^-- ")
+  if(line MATCHES "^-- (.*)$")
+    if(labels)  # the solve before this one ends here
+      list(APPEND counts ${last})
+    endif()
+    list(APPEND labels "${CMAKE_MATCH_1}")
     math(EXPR sum "${sum} + ${last}")
     set(last 0)
   elseif(line MATCHES "^ +([0-9]+) ")
     set(last ${CMAKE_MATCH_1})
   endif()
 endforeach()
+list(APPEND counts ${last})
 math(EXPR sum "${sum} + ${last}")
 file(READ ${OUT}/summary.json json)
 string(JSON iterations GET "${json}" iterations)
 if(NOT sum EQUAL iterations)
   message(FATAL_ERROR "the solves' iterations add up to ${sum}, summary.json says ${iterations}")
 endif()
+list(LENGTH labels n)
+string(JSON n_json LENGTH "${json}" solves)
+if(NOT n EQUAL n_json)
+  message(FATAL_ERROR "${n} solves printed, summary.json lists ${n_json}:\n${json}")
+endif()
+math(EXPR last_index "${n} - 1")
+foreach(k RANGE ${last_index})
+  list(GET labels ${k} label)
+  list(GET counts ${k} count)
+  string(JSON stage GET "${json}" solves ${k} stage)
+  string(REPLACE ";" "<semicolon>" stage "${stage}")
+  string(JSON its GET "${json}" solves ${k} iterations)
+  if(NOT stage STREQUAL label OR NOT its EQUAL count)
+    message(FATAL_ERROR "solve ${k}: printed '${label}' with ${count} iterations, summary.json "
+                        "says '${stage}' with ${its}")
+  endif()
+endforeach()

@@ -316,6 +316,9 @@ SolveSummary MakeSummary() {
   s.towr_cli_version = "0.1.0";
   s.ipopt_version = "3.11.9";
   s.message = "solved in 42 iterations";
+  s.solves = {{"stage 0: smoothed terrain, gait 'walk'", "Solve_Succeeded", 30, 0.375, 900, 5000},
+              {"stage 1: real terrain, without swing clearance", "Solve_Succeeded", 12, 0.125,
+               987, 5678}};
   return s;
 }
 
@@ -335,7 +338,7 @@ TEST(SummaryJson, HasEveryKeyInOrder) {
       "solve_time_s",  "n_variables", "n_constraints", "max_constraint_violation",
       "n_jacobian_nonzeros", "eval_time_s",
       "formulation",   "robot",       "terrain",       "towr_cli_version",
-      "ipopt_version", "message",     "verify"};
+      "ipopt_version", "message",     "solves",        "verify"};
   std::vector<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, top);
@@ -353,6 +356,15 @@ TEST(SummaryJson, HasEveryKeyInOrder) {
   EXPECT_EQ(j["status"], "Solve_Succeeded");
   EXPECT_EQ(j["converged"], true);
   EXPECT_EQ(j["iterations"], 42);
+  ASSERT_EQ(j["solves"].size(), 2u);
+  keys.clear();
+  for (auto it = j["solves"][1].begin(); it != j["solves"][1].end(); ++it)
+    keys.push_back(it.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"stage", "status", "iterations", "solve_time_s",
+                                            "n_constraints", "n_jacobian_nonzeros"}));
+  EXPECT_EQ(j["solves"][0]["stage"], "stage 0: smoothed terrain, gait 'walk'");
+  EXPECT_EQ(j["solves"][1]["iterations"], 12);
+  EXPECT_EQ(j["solves"][1]["n_jacobian_nonzeros"], 5678);
   EXPECT_EQ(j["verify"]["failures"][0], "linear SRBD residual RMS 3.41 m/s^2 > 2 m/s^2");
   EXPECT_TRUE(j["verify"]["sim_rot_drift"].is_null());
   EXPECT_TRUE(j["verify"]["sim_pos_drift"].is_null());
@@ -399,6 +411,32 @@ TEST(SummaryJson, NullVerifyAndRoundTrip) {
   EXPECT_EQ(back_v.max_penetration_foot, "RH");
   EXPECT_DOUBLE_EQ(back_v.sim_rot_drift, 3e-5);
   EXPECT_EQ(back_v.failures, v.failures);
+  ASSERT_EQ(back.solves.size(), 2u);
+  EXPECT_EQ(back.solves[0].stage, "stage 0: smoothed terrain, gait 'walk'");
+  EXPECT_EQ(back.solves[0].status, "Solve_Succeeded");
+  EXPECT_EQ(back.solves[0].iterations, 30);
+  EXPECT_DOUBLE_EQ(back.solves[0].solve_time_s, 0.375);
+  EXPECT_EQ(back.solves[0].n_constraints, 900);
+  EXPECT_EQ(back.solves[1].n_jacobian_nonzeros, 5678);
+
+  // A summary written before `solves` existed reads with none; a malformed one is an error
+  // naming the key.
+  nlohmann::ordered_json old = nlohmann::ordered_json::parse(SummaryToJson(MakeSummary(), &v));
+  old.erase("solves");
+  WriteFileAtomic(path, old.dump(2));
+  EXPECT_TRUE(ReadSummaryJson(path).solves.empty());
+  old["solves"] = nlohmann::ordered_json::array({{{"stage", "stage 1"}, {"status", "x"}}});
+  WriteFileAtomic(path, old.dump(2));
+  try {
+    ReadSummaryJson(path);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'solves[0].iterations': missing"), std::string::npos)
+        << e.what();
+  }
+  old["solves"] = 3;
+  WriteFileAtomic(path, old.dump(2));
+  EXPECT_THROW(ReadSummaryJson(path), std::runtime_error);
 
   WriteFileAtomic(path, SummaryToJson(s, nullptr));
   EXPECT_TRUE(std::isnan(ReadSummaryJson(path).objective));

@@ -108,6 +108,21 @@ std::vector<std::pair<std::string, int>> Solves(const std::string& problem) {
   int sum = 0;
   for (const auto& s : solves) sum += s.second;
   EXPECT_EQ(sum, r.summary.iterations);
+  // summary.json's `solves` lists the same runs, with their own counts, times and sizes.
+  EXPECT_EQ(r.summary.solves.size(), solves.size());
+  double time = 0;
+  for (size_t k = 0; k < std::min(solves.size(), r.summary.solves.size()); ++k) {
+    const SolveStageSummary& run = r.summary.solves[k];
+    EXPECT_EQ(run.stage, solves[k].first);
+    EXPECT_EQ(run.iterations, solves[k].second) << run.stage;
+    EXPECT_GT(run.solve_time_s, 0.0) << run.stage;
+    EXPECT_GT(run.n_constraints, 0) << run.stage;
+    EXPECT_GT(run.n_jacobian_nonzeros, run.n_constraints) << run.stage;
+    time += run.solve_time_s;
+  }
+  EXPECT_NEAR(time, r.summary.solve_time_s, 1e-9 * (1.0 + time));
+  EXPECT_EQ(r.summary.solves.back().status, r.summary.status);
+  EXPECT_EQ(r.summary.solves.back().n_constraints, r.summary.n_constraints);
   return solves;
 }
 

@@ -329,6 +329,11 @@ INSTANTIATE_TEST_SUITE_P(TableTasks, ZmpFootholdsSolve,
 TEST(ZmpFootholdsSolve, FootholdsMoveTowardTheGoal) {
   const PlanResult r = Plan(LoadTask("footholds_forward"));
   ASSERT_TRUE(r.summary.converged);
+  // One solver run, listed as such in summary.json's `solves`.
+  ASSERT_EQ(r.summary.solves.size(), 1u);
+  EXPECT_EQ(r.summary.solves[0].stage, "solve");
+  EXPECT_EQ(r.summary.solves[0].iterations, r.summary.iterations);
+  EXPECT_EQ(r.summary.solves[0].n_jacobian_nonzeros, r.summary.n_jacobian_nonzeros);
   // Every foot ends nearer its nominal place around the goal than where it started.
   for (int i = 0; i < 4; ++i) {
     Eigen::Vector2d last = Eigen::Vector2d::Zero();

@@ -1,7 +1,20 @@
 #pragma once
 #include <string>
+#include <vector>
 
 namespace towr {
+
+/// One solver run of a plan (srbd_phase plans in stages: docs/formulation-srbd-phase.md,
+/// "Staged solve"); the runs' iterations add up to SolveSummary::iterations and their times
+/// to its solve_time_s.
+struct SolveStageSummary {
+  std::string stage;                     ///< the label `solve -v` prints, e.g. "stage 1: ..."
+  std::string status;                    ///< Ipopt's status name of this run
+  int iterations = 0;                    ///< [-] its iterations
+  double solve_time_s = 0;               ///< [s] its wall time inside the solver
+  int n_constraints = 0;                 ///< [-] its NLP's constraint rows
+  int n_jacobian_nonzeros = 0;           ///< [-] its NLP's Jacobian structure entries
+};
 
 /// What a solve reports about itself (the top level of summary.json, SPEC §8).
 /// Filled by the caller (the solve pipeline); written by SummaryToJson (output/writers.h).
@@ -22,6 +35,7 @@ struct SolveSummary {
   std::string towr_cli_version;          ///< project(VERSION)
   std::string ipopt_version;             ///< e.g. "3.11.9"
   std::string message;                   ///< human-readable one-line outcome
+  std::vector<SolveStageSummary> solves; ///< every solver run, in order
 };
 
 }  // namespace towr

@@ -333,6 +333,18 @@ std::string SummaryToJson(const SolveSummary& s, const VerifyReport* v) {
   j["towr_cli_version"] = s.towr_cli_version;
   j["ipopt_version"] = s.ipopt_version;
   j["message"] = s.message;
+  Json solves = Json::array();
+  for (const SolveStageSummary& stage : s.solves) {
+    Json e;
+    e["stage"] = stage.stage;
+    e["status"] = stage.status;
+    e["iterations"] = stage.iterations;
+    e["solve_time_s"] = Num(stage.solve_time_s);
+    e["n_constraints"] = stage.n_constraints;
+    e["n_jacobian_nonzeros"] = stage.n_jacobian_nonzeros;
+    solves.push_back(std::move(e));
+  }
+  j["solves"] = std::move(solves);
   if (v == nullptr) {
     j["verify"] = nullptr;
   } else {
@@ -488,6 +500,23 @@ SolveSummary ReadSummaryJson(const std::string& path, VerifyReport* verify) {
   s.towr_cli_version = GetString(j, "towr_cli_version", path);
   s.ipopt_version = GetString(j, "ipopt_version", path);
   s.message = GetString(j, "message", path);
+  if (j.contains("solves")) {  // added in session 21: optional when reading
+    const Json& solves = j["solves"];
+    if (!solves.is_array()) JsonFail(path, "solves", "expected an array of objects");
+    for (size_t k = 0; k < solves.size(); ++k) {
+      const Json& e = solves[k];
+      const std::string at = "solves[" + std::to_string(k) + "].";
+      if (!e.is_object()) JsonFail(path, at.substr(0, at.size() - 1), "expected an object");
+      SolveStageSummary stage;
+      stage.stage = GetString(e, "stage", path, at);
+      stage.status = GetString(e, "status", path, at);
+      stage.iterations = GetInt(e, "iterations", path, at);
+      stage.solve_time_s = GetNumber(e, "solve_time_s", path, at);
+      stage.n_constraints = GetInt(e, "n_constraints", path, at);
+      stage.n_jacobian_nonzeros = GetInt(e, "n_jacobian_nonzeros", path, at);
+      s.solves.push_back(std::move(stage));
+    }
+  }
 
   if (verify != nullptr) {
     const Json& r = Key(j, "verify", path, "");

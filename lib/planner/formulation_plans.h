@@ -23,8 +23,12 @@ void FillSummary(PlanResult& result, int n_variables, int n_constraints);
 SolverOptions SolverOptionsFor(const Problem& problem);
 
 /// SolveNlp, with an unsupported option reported as bad input of the problem's `solver:` block.
+/// Appends the run to `solves` (summary.json's `solves`) as `stage`, the label its iterations
+/// get in `progress` (IterationInfo::stage); an empty `stage` leaves them unlabelled and is
+/// recorded as "solve".
 SolverResult SolveTask(Nlp& nlp, const SolverOptions& options, const ProgressCallback& progress,
-                       const Problem& problem);
+                       const Problem& problem, const std::string& stage,
+                       std::vector<SolveStageSummary>& solves);
 
 /// Completes a plan from result.solver.x: the trajectory at output.sample_dt, the independent
 /// check on a 1 ms grid (SPEC §10; `check` if the caller already ran it on this x), sizes and

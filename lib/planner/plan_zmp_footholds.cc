@@ -106,7 +106,8 @@ PlanResult PlanZmpFootholds(const Problem& input, const ProgressCallback& progre
   // The horizon is the phase planner's: T = T0 + n T_step (the task's duration is replaced).
   p.duration = formulation.model().plan.horizon;
 
-  result.solver = SolveTask(formulation.nlp(), SolverOptionsFor(p), progress, p);
+  result.solver = SolveTask(formulation.nlp(), SolverOptionsFor(p), progress, p, "",
+                            result.summary.solves);
   FinishPlan(result, formulation.nlp(), *terrain,
              [&](const Eigen::VectorXd& x, double dt) { return formulation.Sample(x, dt); });
   return result;

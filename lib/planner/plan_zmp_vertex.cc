@@ -97,7 +97,8 @@ PlanResult PlanZmpVertex(const Problem& input, const ProgressCallback& progress)
 
 
   ZmpVertexFormulation formulation(p, schedule, ZmpVertexFormulation::Options{});
-  result.solver = SolveTask(formulation.nlp(), SolverOptionsFor(p), progress, p);
+  result.solver = SolveTask(formulation.nlp(), SolverOptionsFor(p), progress, p, "",
+                            result.summary.solves);
   FinishPlan(result, formulation.nlp(), *terrain,
              [&](const Eigen::VectorXd& x, double dt) { return formulation.Sample(x, dt); });
   return result;

@@ -222,12 +222,17 @@ SolverOptions SolverOptionsFor(const Problem& p) {
 }
 
 SolverResult SolveTask(Nlp& nlp, const SolverOptions& options, const ProgressCallback& progress,
-                       const Problem& problem) {
+                       const Problem& problem, const std::string& stage,
+                       std::vector<SolveStageSummary>& solves) {
+  SolverResult r;
   try {
-    return SolveNlp(nlp, options, progress);
+    r = SolveNlp(nlp, options, stage.empty() ? progress : Staged(progress, stage));
   } catch (const std::invalid_argument& e) {
     throw InputError(problem.source_file, 0, 0, "solver", e.what());
   }
+  solves.push_back({stage.empty() ? "solve" : stage, r.status, r.iterations, r.solve_time_s,
+                    nlp.n_constraints(), nlp.n_jacobian_nonzeros()});
+  return r;
 }
 
 void FinishPlan(PlanResult& result, const Nlp& nlp, const Terrain& terrain,
@@ -317,6 +322,8 @@ std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terra
                                                    const SrbdPhaseFormulation::Options& options,
                                                    SolverOptions opt,
                                                    const ProgressCallback& progress,
+                                                   const std::string& stage,
+                                                   std::vector<SolveStageSummary>& solves,
                                                    int share = 1) {
   const int iterations = Stage0Iterations(p);
   if (p.terrain.type == TerrainType::kFlat || iterations > p.solver.max_iter / 2)
@@ -329,7 +336,7 @@ std::optional<SolverResult> SolveOnSmoothedTerrain(const Problem& p, const Terra
   SrbdPhaseFormulation stage0(p, smoothed, schedule, options);
   opt.max_iter = std::max(1, iterations / share);
   opt.max_cpu_time = std::min(opt.max_cpu_time, Stage0CpuTime(p));
-  return SolveTask(stage0.nlp(), opt, progress, p);
+  return SolveTask(stage0.nlp(), opt, progress, p, stage, solves);
 }
 
 double LaterSwitchTimeWindow(double window) {
@@ -359,7 +366,7 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
   // the fall-back). docs/formulation-srbd-phase.md, "Barrier strategy".
   opt.never_monotone_mu = true;
   auto solve = [&](Nlp& nlp, const std::string& stage) {
-    return SolveTask(nlp, opt, Staged(progress, stage), p);
+    return SolveTask(nlp, opt, progress, p, stage, result.summary.solves);
   };
 
   // Stage 1 without the swing-clearance rows: they make the feasible set of a swing over an
@@ -390,8 +397,8 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
       stage0_opt.give_up_cpu_time = kStage0GiveUpCpuFraction * Stage0CpuTime(p);
   }
   std::optional<SolverResult> zero = SolveOnSmoothedTerrain(
-      p, *terrain, schedule, relaxed_options, stage0_opt,
-      Staged(progress, "stage 0: smoothed terrain, gait '" + p.gait.pattern + "'"));
+      p, *terrain, schedule, relaxed_options, stage0_opt, progress,
+      "stage 0: smoothed terrain, gait '" + p.gait.pattern + "'", result.summary.solves);
   // With the step timing optimized, the gait is the solver's to change, but each foot keeps
   // its phases in their order, and from a walk the solver has not been seen to make two
   // feet swing together (the sweep's gap goals at x = 1.8 need a leap of the hind pair).
@@ -414,10 +421,10 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     fallback_opt.max_cpu_time = fallback_cpu;  // the two stage 0s share max_cpu_time / 2
     std::optional<SolverResult> second =
         SolveOnSmoothedTerrain(fallback, *terrain, fallback_schedule, relaxed_options,
-                               fallback_opt,
-                               Staged(progress, "stage 0: smoothed terrain, fallback gait '" +
-                                                    fallback_pattern + "'"),
-                               kStage0FallbackShare);
+                               fallback_opt, progress,
+                               "stage 0: smoothed terrain, fallback gait '" +
+                                   fallback_pattern + "'",
+                               result.summary.solves, kStage0FallbackShare);
     if (second && second->converged) {
       result.planner_note = "stage 0 from gait '" + p.gait.pattern +
                             "' did not converge on the smoothed terrain; planned from '" +
@@ -499,9 +506,9 @@ PlanResult Plan(const Problem& input, const ProgressCallback& progress) {
     try_opt.max_cpu_time = 0.5 * opt.max_cpu_time;
     try_opt.give_up_iteration = kStage0GiveUpIter;
     try_opt.give_up_violation = kStage0GiveUpViolation;
-    SolverResult r = SolveTask(
-        cleared.nlp(), try_opt,
-        Staged(progress, "stage 1: real terrain, with swing clearance (no edges)"), p);
+    SolverResult r = SolveTask(cleared.nlp(), try_opt, progress, p,
+                               "stage 1: real terrain, with swing clearance (no edges)",
+                               result.summary.solves);
     AddEffort(r, *zero);
     // Kept if it converged or was interrupted, or if nothing is left for stage 1 without
     // the rows (1 s and 1 iteration, as for any stage).

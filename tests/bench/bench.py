@@ -5,8 +5,10 @@ Usage: tests/bench/bench.py [--cli build/towr-cli] [--runs 5] [--out DIR] [--sav
                             [--set key=value ...] [PROBLEM.yaml ...]
 (default: every problems/*.yaml). Each run writes a result directory under --out; the table
 uses summary.json (iterations, sizes, Jacobian non-zeros, solve time, evaluation time, verify).
-Median/min/max over the runs. Solve time is Ipopt's wall time as reported by towr-cli (both
-planner stages); "eval [%]" is the share of it spent in towr-cli's own function and Jacobian
+Median/min/max over the runs. Solve time is Ipopt's wall time as reported by towr-cli (all
+planner stages); "per solve" splits the iterations and the median seconds over the solver runs
+of the plan (summary.json `solves`: stage 0, stage 1, stage 2, check rounds, in order; the sizes
+are the last run's); "eval [%]" is the share of it spent in towr-cli's own function and Jacobian
 callbacks (summary.json eval_time_s), "Ipopt [%]" the rest (Ipopt's linear algebra, MUMPS,
 L-BFGS). Runs are sequential; never use this in a unit test. --save writes the table with the
 command, commit and date to FILE.md (keep the output of each run you report).
@@ -54,6 +56,22 @@ def iteration_span(summaries):
     return str(its[0]) if len(its) == 1 else f"{its[0]}-{its[-1]}"
 
 
+def per_solve(summaries):
+    """The solver runs of a plan (summary.json `solves`: stage 0, stage 1, ..., check rounds)
+    as 'iterations per run (median seconds per run)', e.g. '60 + 9 + 31 (4.1 + 0.9 + 2.9)';
+    '' for summaries written before `solves` existed. The seconds are medians over the runs
+    with the same sequence of solves as the first."""
+    first = summaries[0].get("solves") if summaries else None
+    if not first:
+        return ""
+    same = [s["solves"] for s in summaries
+            if [r["iterations"] for r in s.get("solves", [])] == [r["iterations"] for r in first]]
+    its = " + ".join(str(r["iterations"]) for r in first)
+    secs = " + ".join(f"{statistics.median(run[k]['solve_time_s'] for run in same):.2f}"
+                      for k in range(len(first)))
+    return f"{its} ({secs})"
+
+
 def save_table(path, title, lines):
     """Writes the table to `path` under a header naming the date, commit, cores and command."""
     try:
@@ -97,7 +115,7 @@ def main():
             print(f"{name} run {k + 1}/{args.runs}: exit {rc}", file=sys.stderr)
         ok = [s for _, s in runs if s]
         if not ok:
-            rows.append([name, "error"] + [""] * 11)
+            rows.append([name, "error"] + [""] * 12)
             continue
         t = [s["solve_time_s"] for s in ok]
         it = ok[0]["iterations"]
@@ -112,6 +130,7 @@ def main():
             "yes" if conv else "no",
             "pass" if ver else "FAIL",
             iteration_span(ok),
+            per_solve(ok),
             str(ok[0]["n_variables"]),
             str(ok[0]["n_constraints"]),
             str(nnz) if nnz is not None else "",
@@ -122,7 +141,8 @@ def main():
             f"{100 - share:.1f}" if share is not None else "",
             str(len(ok)),
         ])
-    head = ["problem", "converged", "verify", "iterations", "variables", "constraints",
+    head = ["problem", "converged", "verify", "iterations", "per solve: iterations (s)",
+            "variables", "constraints",
             "Jacobian nnz", "median solve [s]", "min / max [s]", "ms / iteration", "eval [%]",
             "Ipopt [%]", "runs"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]

@@ -21,7 +21,7 @@ import os
 import statistics
 import sys
 
-from bench import ROOT, iteration_span, parser, passed, save_table, solve_once
+from bench import ROOT, iteration_span, parser, passed, per_solve, save_table, solve_once
 
 FIXED = "gait.optimize_timing=false"
 OPT = "gait.optimize_timing=true"
@@ -66,7 +66,8 @@ def main():
             sys.exit(f"error: --only: no scenario uses {', '.join(sorted(unknown))}")
 
     head = ["scenario", "timing", "TOWR [s] (iterations)", "target [s]", "towr-cli status",
-            "verify", "iterations", "median solve [s]", "TOWR / towr-cli", "runs", "met"]
+            "verify", "iterations", "per solve: iterations (s)", "median solve [s]",
+            "TOWR / towr-cli", "runs", "met"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     met = total = 0
     for k, (name, problem, sets, timing, towr_s, towr_it, target) in enumerate(SCENARIOS):
@@ -87,12 +88,13 @@ def main():
         plan_ok = passed(last)
         towr = f"{towr_s:g}" + (f" ({towr_it})" if towr_it is not None else "")
         if last is None:
-            t, cells = None, ["no summary", "-", "-", "-", "-"]
+            t, cells = None, ["no summary", "-", "-", "-", "-", "-"]
         else:
             # All runs passed: their median. Otherwise the failed (last) run's own time.
             t = statistics.median(s["solve_time_s"] for s in summaries) if plan_ok else \
                 last["solve_time_s"]
             cells = [last["status"], "pass" if plan_ok else "FAIL", iteration_span(summaries),
+                     per_solve(summaries if plan_ok else [last]) or "-",
                      f"{t:.2f}", f"{towr_s / t:.2f}" if plan_ok and t > 0 else "-"]
         within = plan_ok and t <= target
         total += 1
