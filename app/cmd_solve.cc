@@ -59,6 +59,19 @@ void PrintReport(std::ostream& out, const PlanResult& r, const fs::path& dir, bo
   out << "iterations:  " << s.iterations << "\n";
   std::snprintf(line, sizeof(line), "%.2f s", s.solve_time_s);
   out << "solve time:  " << line << "\n";
+  // A staged plan (srbd_phase): how the two numbers above split over its solves, each named
+  // by its label up to the colon, as in the progress line ("stage 0", "check round 1").
+  if (s.solves.size() > 1) {
+    out << "solves:      ";
+    for (size_t k = 0; k < s.solves.size(); ++k) {
+      const SolveStageSummary& run = s.solves[k];
+      std::snprintf(line, sizeof(line), "%s%s %d it %.2f s", k ? ", " : "",
+                    run.stage.substr(0, run.stage.find(':')).c_str(), run.iterations,
+                    run.solve_time_s);
+      out << line;
+    }
+    out << "\n";
+  }
   out << "size:        " << s.n_variables << " variables, " << s.n_constraints
       << " constraints, " << r.n_jacobian_nonzeros << " Jacobian nonzeros\n";
   std::snprintf(line, sizeof(line), "%.3g (max constraint violation), objective %.6g",

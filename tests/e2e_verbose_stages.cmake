@@ -68,4 +68,10 @@ foreach(k RANGE ${last_index})
     message(FATAL_ERROR "solve ${k}: printed '${label}' with ${count} iterations, summary.json "
                         "says '${stage}' with ${its}")
   endif()
+  # The report's `solves:` line names it by its label up to the colon, with its iterations.
+  string(FIND "${label}" ":" colon)
+  string(SUBSTRING "${label}" 0 ${colon} short)
+  if(NOT out MATCHES "(^|\n)solves: +([^\n]*, )?${short} ${count} it [0-9.]+ s")
+    message(FATAL_ERROR "the report's solves line has no '${short} ${count} it':\n${out}")
+  endif()
 endforeach()
