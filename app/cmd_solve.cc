@@ -65,8 +65,9 @@ void PrintReport(std::ostream& out, const PlanResult& r, const fs::path& dir, bo
     out << "solves:      ";
     for (size_t k = 0; k < s.solves.size(); ++k) {
       const SolveStageSummary& run = s.solves[k];
-      std::snprintf(line, sizeof(line), "%s%s %d it %.2f s", k ? ", " : "",
-                    run.stage.substr(0, run.stage.find(':')).c_str(), run.iterations,
+      const std::string_view name = StageName(run.stage);
+      std::snprintf(line, sizeof(line), "%s%.*s %d it %.2f s", k ? ", " : "",
+                    static_cast<int>(name.size()), name.data(), run.iterations,
                     run.solve_time_s);
       out << line;
     }

@@ -4,6 +4,8 @@
 
 namespace towr::app {
 
+std::string_view StageName(std::string_view stage) { return stage.substr(0, stage.find(':')); }
+
 namespace {
 constexpr auto kRedrawInterval = std::chrono::milliseconds(100);  // compact line: <= 10 Hz
 }
@@ -33,7 +35,7 @@ void ProgressPrinter::operator()(const IterationInfo& info) {
       const auto now = std::chrono::steady_clock::now();
       if (line_shown_ && now - last_draw_ < kRedrawInterval) return;
       last_draw_ = now;
-      const std::string_view name = info.stage.substr(0, info.stage.find(':'));
+      const std::string_view name = StageName(info.stage);
       std::fprintf(out_, "\r\033[Ksolving%s%.*s%s: iteration %d, constraint violation %.2e, %.1f s",
                    name.empty() ? "" : " (", static_cast<int>(name.size()), name.data(),
                    name.empty() ? "" : ")",

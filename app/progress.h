@@ -4,10 +4,15 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 #include "nlp/solver.h"
 
 namespace towr::app {
+
+/// A solve's label up to its colon ("stage 0", "check round 2"; IterationInfo::stage), as the
+/// compact progress line and the report's `solves:` line name it.
+std::string_view StageName(std::string_view stage);
 
 class ProgressPrinter {
  public:

@@ -98,6 +98,17 @@ add_test(NAME e2e_edge_free_stage1_given_up
 set_tests_properties(e2e_edge_free_stage1_given_up PROPERTIES TIMEOUT 300
                      ENVIRONMENT OPENBLAS_CORETYPE=Nehalem)
 
+# A plan with a check round (tests/data/biped_block_round.yaml): its label and iterations
+# in summary.json's `solves` and the report's `solves:` line as printed by -v. Nehalem pinned.
+add_test(NAME e2e_verbose_stages_check_round
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
+                 -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/biped_block_round.yaml
+                 "-DSTAGES=stage 0: smoothed terrain;stage 1: real terrain, without swing clearance;stage 2: with swing clearance;check round 1: penetration"
+                 -DOUT=${CMAKE_BINARY_DIR}/e2e/verbose_stages_check_round
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_verbose_stages.cmake)
+set_tests_properties(e2e_verbose_stages_check_round PROPERTIES TIMEOUT 300
+                     ENVIRONMENT OPENBLAS_CORETYPE=Nehalem)
+
 # The biped running up the stairs within 300 iterations (tests/data/biped_run_stairs_budget.yaml):
 # a check round stalled in Ipopt's monotone barrier mode until session 14 (solver option
 # never_monotone_mu). Nehalem pinned, as for the goldens.

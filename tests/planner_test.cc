@@ -121,8 +121,6 @@ std::vector<std::pair<std::string, int>> Solves(const std::string& problem) {
     time += run.solve_time_s;
   }
   EXPECT_NEAR(time, r.summary.solve_time_s, 1e-9 * (1.0 + time));
-  EXPECT_EQ(r.summary.solves.back().status, r.summary.status);
-  EXPECT_EQ(r.summary.solves.back().n_constraints, r.summary.n_constraints);
   return solves;
 }
 

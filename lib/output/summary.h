@@ -9,7 +9,7 @@ namespace towr {
 /// to its solve_time_s.
 struct SolveStageSummary {
   std::string stage;                     ///< the label `solve -v` prints, e.g. "stage 1: ..."
-  std::string status;                    ///< Ipopt's status name of this run
+  std::string status;                    ///< this run's status (as SolveSummary::status)
   int iterations = 0;                    ///< [-] its iterations
   double solve_time_s = 0;               ///< [s] its wall time inside the solver
   int n_constraints = 0;                 ///< [-] its NLP's constraint rows
@@ -19,7 +19,8 @@ struct SolveStageSummary {
 /// What a solve reports about itself (the top level of summary.json, SPEC §8).
 /// Filled by the caller (the solve pipeline); written by SummaryToJson (output/writers.h).
 struct SolveSummary {
-  std::string status;                    ///< Ipopt's status name, e.g. "Solve_Succeeded"
+  std::string status;                    ///< Ipopt's status name, e.g. "Solve_Succeeded", or
+                                         ///< towr-cli's "interrupted" / "Given_Up_Infeasible"
   bool converged = false;                ///< the solver reached its tolerance
   int iterations = 0;                    ///< [-] solver iterations
   double objective = 0;                  ///< [-] final cost value

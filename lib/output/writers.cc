@@ -501,7 +501,7 @@ SolveSummary ReadSummaryJson(const std::string& path, VerifyReport* verify) {
   s.ipopt_version = GetString(j, "ipopt_version", path);
   s.message = GetString(j, "message", path);
   if (j.contains("solves")) {  // added in session 21: optional when reading
-    const Json& solves = j["solves"];
+    const Json& solves = Key(j, "solves", path, "");
     if (!solves.is_array()) JsonFail(path, "solves", "expected an array of objects");
     for (size_t k = 0; k < solves.size(); ++k) {
       const Json& e = solves[k];

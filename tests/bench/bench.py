@@ -8,7 +8,8 @@ uses summary.json (iterations, sizes, Jacobian non-zeros, solve time, evaluation
 Median/min/max over the runs. Solve time is Ipopt's wall time as reported by towr-cli (all
 planner stages); "per solve" splits the iterations and the median seconds over the solver runs
 of the plan (summary.json `solves`: stage 0, stage 1, stage 2, check rounds, in order; the sizes
-are the last run's); "eval [%]" is the share of it spent in towr-cli's own function and Jacobian
+are those of the plan's final problem, which need not be the last run's: a check round that
+does not converge is dropped); "eval [%]" is the share of it spent in towr-cli's own function and Jacobian
 callbacks (summary.json eval_time_s), "Ipopt [%]" the rest (Ipopt's linear algebra, MUMPS,
 L-BFGS). Runs are sequential; never use this in a unit test. --save writes the table with the
 command, commit and date to FILE.md (keep the output of each run you report).
@@ -58,18 +59,25 @@ def iteration_span(summaries):
 
 def per_solve(summaries):
     """The solver runs of a plan (summary.json `solves`: stage 0, stage 1, ..., check rounds)
-    as 'iterations per run (median seconds per run)', e.g. '60 + 9 + 31 (4.1 + 0.9 + 2.9)';
+    as 'iterations per run (median seconds per run)', e.g. '60 + 9 + 31 (7.61 + 1.71 + 3.22)';
     '' for summaries written before `solves` existed. The seconds are medians over the runs
-    with the same sequence of solves as the first."""
+    whose solves have the same labels and iterations as the first run's; if that is not all
+    of them, '[k of n runs]' says how many."""
     first = summaries[0].get("solves") if summaries else None
     if not first:
         return ""
+    key = [(r["stage"], r["iterations"]) for r in first]
     same = [s["solves"] for s in summaries
-            if [r["iterations"] for r in s.get("solves", [])] == [r["iterations"] for r in first]]
+            if [(r["stage"], r["iterations"]) for r in s.get("solves", [])] == key]
     its = " + ".join(str(r["iterations"]) for r in first)
-    secs = " + ".join(f"{statistics.median(run[k]['solve_time_s'] for run in same):.2f}"
-                      for k in range(len(first)))
-    return f"{its} ({secs})"
+
+    def median_time(k):
+        times = [run[k]["solve_time_s"] for run in same if run[k]["solve_time_s"] is not None]
+        return f"{statistics.median(times):.2f}" if times else "-"
+
+    secs = " + ".join(median_time(k) for k in range(len(first)))
+    note = f" [{len(same)} of {len(summaries)} runs]" if len(same) < len(summaries) else ""
+    return f"{its} ({secs}){note}"
 
 
 def save_table(path, title, lines):
