@@ -84,30 +84,29 @@ add_test(NAME e2e_reproducible_anymal_gap_wide
 set_tests_properties(e2e_reproducible_anymal_gap_wide PROPERTIES TIMEOUT 600
                      ENVIRONMENT OPENBLAS_CORETYPE=Sandybridge)
 
+# `solve -v` on PROBLEM prints the solves STAGES (;-list of label beginnings) in this order,
+# and summary.json's `solves` and the report agree with them (e2e_verbose_stages.cmake).
+# Nehalem pinned, as for the goldens, so that the stages that run do not depend on the CPU.
+function(towr_e2e_stages name problem stages)
+  add_test(NAME e2e_${name}
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli> -DPROBLEM=${problem}
+                   "-DSTAGES=${stages}" -DOUT=${CMAKE_BINARY_DIR}/e2e/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_verbose_stages.cmake)
+  set_tests_properties(e2e_${name} PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_CORETYPE=Nehalem)
+endfunction()
+
 # The biped over the slope's crest to (2.1, -0.2) (tests/data/biped_slope_crest.yaml): the
 # slope has no edge, so stage 1 starts with the clearance rows; that solve is still far from
 # feasible at iteration 150 (without the give-up it wandered for 1511), is given up, and
-# stage 1 without the rows and stage 2 plan it (session 20). Nehalem pinned, as for the
-# goldens (this machine's own kernel takes the same path).
-add_test(NAME e2e_edge_free_stage1_given_up
-         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                 -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/biped_slope_crest.yaml
-                 "-DSTAGES=stage 0: smoothed terrain;stage 1: real terrain, with swing clearance (no edges);stage 1: real terrain, without swing clearance;stage 2: with swing clearance"
-                 -DOUT=${CMAKE_BINARY_DIR}/e2e/edge_free_stage1_given_up
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_verbose_stages.cmake)
-set_tests_properties(e2e_edge_free_stage1_given_up PROPERTIES TIMEOUT 300
-                     ENVIRONMENT OPENBLAS_CORETYPE=Nehalem)
+# stage 1 without the rows and stage 2 plan it (session 20; this machine's own kernel takes
+# the same path as Nehalem).
+towr_e2e_stages(edge_free_stage1_given_up ${CMAKE_CURRENT_SOURCE_DIR}/data/biped_slope_crest.yaml
+                "stage 0: smoothed terrain;stage 1: real terrain, with swing clearance (no edges);stage 1: real terrain, without swing clearance;stage 2: with swing clearance")
 
 # A plan with a check round (tests/data/biped_block_round.yaml): its label and iterations
-# in summary.json's `solves` and the report's `solves:` line as printed by -v. Nehalem pinned.
-add_test(NAME e2e_verbose_stages_check_round
-         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:towr-cli>
-                 -DPROBLEM=${CMAKE_CURRENT_SOURCE_DIR}/data/biped_block_round.yaml
-                 "-DSTAGES=stage 0: smoothed terrain;stage 1: real terrain, without swing clearance;stage 2: with swing clearance;check round 1: penetration"
-                 -DOUT=${CMAKE_BINARY_DIR}/e2e/verbose_stages_check_round
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e_verbose_stages.cmake)
-set_tests_properties(e2e_verbose_stages_check_round PROPERTIES TIMEOUT 300
-                     ENVIRONMENT OPENBLAS_CORETYPE=Nehalem)
+# in summary.json's `solves` and the report's `solves:` line as printed by -v.
+towr_e2e_stages(verbose_stages_check_round ${CMAKE_CURRENT_SOURCE_DIR}/data/biped_block_round.yaml
+                "stage 0: smoothed terrain;stage 1: real terrain, without swing clearance;stage 2: with swing clearance;check round 1: penetration")
 
 # The biped running up the stairs within 300 iterations (tests/data/biped_run_stairs_budget.yaml):
 # a check round stalled in Ipopt's monotone barrier mode until session 14 (solver option
