@@ -500,20 +500,21 @@ SolveSummary ReadSummaryJson(const std::string& path, VerifyReport* verify) {
   s.towr_cli_version = GetString(j, "towr_cli_version", path);
   s.ipopt_version = GetString(j, "ipopt_version", path);
   s.message = GetString(j, "message", path);
-  if (j.contains("solves")) {  // added in session 21: optional when reading
-    const Json& solves = Key(j, "solves", path, "");
+  if (const auto found = j.find("solves"); found != j.end()) {  // session 21: optional
+    const Json& solves = *found;
     if (!solves.is_array()) JsonFail(path, "solves", "expected an array of objects");
     for (size_t k = 0; k < solves.size(); ++k) {
       const Json& e = solves[k];
-      const std::string at = "solves[" + std::to_string(k) + "].";
-      if (!e.is_object()) JsonFail(path, at.substr(0, at.size() - 1), "expected an object");
+      const std::string at = "solves[" + std::to_string(k) + "]";
+      if (!e.is_object()) JsonFail(path, at, "expected an object");
+      const std::string prefix = at + ".";
       SolveStageSummary stage;
-      stage.stage = GetString(e, "stage", path, at);
-      stage.status = GetString(e, "status", path, at);
-      stage.iterations = GetInt(e, "iterations", path, at);
-      stage.solve_time_s = GetNumber(e, "solve_time_s", path, at);
-      stage.n_constraints = GetInt(e, "n_constraints", path, at);
-      stage.n_jacobian_nonzeros = GetInt(e, "n_jacobian_nonzeros", path, at);
+      stage.stage = GetString(e, "stage", path, prefix);
+      stage.status = GetString(e, "status", path, prefix);
+      stage.iterations = GetInt(e, "iterations", path, prefix);
+      stage.solve_time_s = GetNumber(e, "solve_time_s", path, prefix);
+      stage.n_constraints = GetInt(e, "n_constraints", path, prefix);
+      stage.n_jacobian_nonzeros = GetInt(e, "n_jacobian_nonzeros", path, prefix);
       s.solves.push_back(std::move(stage));
     }
   }

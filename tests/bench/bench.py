@@ -7,10 +7,10 @@ Usage: tests/bench/bench.py [--cli build/towr-cli] [--runs 5] [--out DIR] [--sav
 uses summary.json (iterations, sizes, Jacobian non-zeros, solve time, evaluation time, verify).
 Median/min/max over the runs. Solve time is Ipopt's wall time as reported by towr-cli (all
 planner stages); "per solve" splits the iterations and the median seconds over the solver runs
-of the plan (summary.json `solves`: stage 0, stage 1, stage 2, check rounds, in order; the sizes
-are those of the plan's final problem, which need not be the last run's: a check round that
-does not converge is dropped); "eval [%]" is the share of it spent in towr-cli's own function and Jacobian
-callbacks (summary.json eval_time_s), "Ipopt [%]" the rest (Ipopt's linear algebra, MUMPS,
+of the plan (summary.json `solves`: stage 0, stage 1, stage 2, check rounds, in order; the
+sizes are those of the plan's final problem, which need not be the last run's: a check round
+that does not converge is dropped); "eval [%]" is the share of it spent in towr-cli's own
+function and Jacobian callbacks (summary.json eval_time_s), "Ipopt [%]" the rest (Ipopt's linear algebra, MUMPS,
 L-BFGS). Runs are sequential; never use this in a unit test. --save writes the table with the
 command, commit and date to FILE.md (keep the output of each run you report).
 """
